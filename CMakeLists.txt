@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(nvis VERSION 0.1.0 DESCRIPTION "Exact global visibility in n = 2..5 dimensions" LANGUAGES CXX)
+
+# Tests, benchmarks and fuzzers are built only when nvis is the top-level
+# project, never when a consumer adds it with add_subdirectory.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(NVIS_TOP_LEVEL ON)
+else()
+  set(NVIS_TOP_LEVEL OFF)
+endif()
+option(NVIS_BUILD_TESTS "Build the test suite" ${NVIS_TOP_LEVEL})
+option(NVIS_BUILD_APPS "Build the nvis command-line tool" ${NVIS_TOP_LEVEL})
+option(NVIS_BUILD_BENCH "Build the benchmarks" ${NVIS_TOP_LEVEL})
+option(NVIS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(cmake/Dependencies.cmake)
+
+add_subdirectory(kernels)
+add_subdirectory(lib)
+if(NVIS_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(NVIS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(fuzz)
+endif()
+if(NVIS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/Install.cmake)

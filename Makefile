@@ -1,0 +1,39 @@
+# A thin wrapper over CMake. The two commands a new user needs:
+#   make demo   install what is missing, build Release, run the main job
+#   make test   install what is missing, build, run the whole suite
+JOBS ?= $(shell nproc)
+RELEASE := build/release
+ASAN := build/asan
+
+.PHONY: all deps build asan test test-release test-asan demo bench install clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+build: deps
+	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
+	@cmake --build $(RELEASE) -j$(JOBS)
+
+asan: deps
+	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
+	@cmake --build $(ASAN) -j$(JOBS)
+
+test-release: build
+	@cd $(RELEASE) && ctest --output-on-failure -j$(JOBS)
+
+# The sanitizer run covers the fast part of the suite.
+test-asan: asan
+	@cd $(ASAN) && ctest --output-on-failure -j$(JOBS) -L fast
+
+test: test-release test-asan
+
+demo: build
+	@scripts/demo.sh $(RELEASE)
+
+bench: build
+	@scripts/bench.sh $(RELEASE)
+
+clean:
+	rm -rf build

@@ -1,0 +1,251 @@
+#pragma once
+// The Filtered kernel: certified signs at close to floating-point speed.
+//
+// Predicates on input doubles go through three stages (CGAL's and geogram's
+// layering): a semi-static filter (PermDouble: the value and an a-priori
+// error bound from the expression's permanent), then interval arithmetic
+// (CGAL::Interval_nt under one rounding-mode guard), and only when the
+// interval contains zero, the exact evaluation of the Exact kernel. Its
+// answers are therefore always Exact's.
+//
+// Vectors of the line space (lines, hyperplanes, constructed vertices) carry
+// an interval approximation and a lazily computed exact value (lazy_exact.hpp);
+// every sign is decided on the intervals when they exclude zero and on the
+// exact values otherwise. The design and its reasons are in docs/kernels.md.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <tuple>
+
+#include "nvis/kernels/exact.hpp"
+#include "nvis/kernels/interval.hpp"
+#include "nvis/kernels/lazy_exact.hpp"
+#include "nvis/kernels/number_tag.hpp"
+#include "nvis/kernels/perm_double.hpp"
+#include "nvis/kernels/sign.hpp"
+
+namespace nvis {
+
+template <std::size_t D>
+struct FilteredVec {
+  std::array<Interval, D> iv;
+  std::shared_ptr<const LazyExact<D>> ex;
+
+  const ExactVector<D>& exact() const { return ex->get(); }
+};
+
+// How many signs each stage decided; for benchmarks and the fuzz reports.
+struct FilterStats {
+  unsigned long long static_hits = 0, interval_hits = 0, exact_calls = 0;
+};
+
+inline FilterStats& filter_stats() {
+  thread_local FilterStats s;
+  return s;
+}
+
+struct Filtered {
+  static constexpr const char* name = "filtered";
+  static constexpr bool certified = true;
+
+  template <std::size_t D>
+  using Vec = FilteredVec<D>;
+
+  template <class F>
+  static Sign sign(F&& f) {
+    {
+      const PermDouble r = f(As<PermDouble>{});
+      const double b = r.error_bound();
+      if (std::fabs(r.v) > b && std::isfinite(r.v)) {
+        ++filter_stats().static_hits;
+        return sign_of(r.v);
+      }
+      if (r.v == 0 && r.p == 0) {  // every monomial is exactly zero
+        ++filter_stats().static_hits;
+        return Sign::Zero;
+      }
+    }
+    {
+      RoundingGuard guard;
+      const IntervalSign s = interval_sign(f(As<Interval>{}));
+      if (s.certain) {
+        ++filter_stats().interval_hits;
+        return s.sign;
+      }
+    }
+    ++filter_stats().exact_calls;
+    return Exact::sign(f);
+  }
+
+  // `f` is stored for the exact value, so it must own what it reads: capture
+  // inputs by value.
+  template <std::size_t D, class F>
+  static Vec<D> make_vec(F f) {
+    Vec<D> v;
+    {
+      RoundingGuard guard;
+      v.iv = normalized_iv<D>(f(As<Interval>{}));
+    }
+    v.ex = std::make_shared<const LazyExact<D>>(
+        std::function<ExactVector<D>()>([f] { return Exact::make_vec<D>(f); }));
+    return v;
+  }
+
+  template <std::size_t D>
+  static Vec<D> from_exact(ExactVector<D> e) {
+    Vec<D> v;
+    for (std::size_t i = 0; i < D; ++i) v.iv[i] = to_interval(e[i]);
+    v.iv = scaled_iv<D>(v.iv, e);
+    v.ex = std::make_shared<const LazyExact<D>>(std::move(e));
+    return v;
+  }
+
+  // `f` is stored for the exact value: it must be stateless or own what it
+  // captures.
+  template <std::size_t DOut, class F, std::size_t... Ds>
+  static Vec<DOut> apply(F f, const Vec<Ds>&... in) {
+    Vec<DOut> out;
+    {
+      RoundingGuard guard;
+      out.iv = normalized_iv<DOut>(f(As<Interval>{}, in.iv...));
+    }
+    out.ex = std::make_shared<const LazyExact<DOut>>(std::function<ExactVector<DOut>()>([f, ex = std::make_tuple(in.ex...)] {
+      return std::apply(
+          [&f](const auto&... e) { return Exact::apply<DOut>(f, e->get()...); }, ex);
+    }));
+    return out;
+  }
+
+  template <class F, std::size_t... Ds>
+  static Sign sign_apply(F f, const Vec<Ds>&... in) {
+    {
+      RoundingGuard guard;
+      const IntervalSign s = interval_sign(f(As<Interval>{}, in.iv...));
+      if (s.certain) {
+        ++filter_stats().interval_hits;
+        return s.sign;
+      }
+    }
+    ++filter_stats().exact_calls;
+    return Exact::sign_apply(f, in.exact()...);
+  }
+
+  template <std::size_t D>
+  static Sign sign_dot(const Vec<D>& a, const Vec<D>& b) {
+    {
+      RoundingGuard guard;
+      const IntervalSign s = interval_sign(dot_iv<D>(a.iv, b.iv));
+      if (s.certain) {
+        ++filter_stats().interval_hits;
+        return s.sign;
+      }
+    }
+    ++filter_stats().exact_calls;
+    return Exact::sign_dot<D>(a.exact(), b.exact());
+  }
+
+  template <std::size_t D>
+  static Vec<D> combine(const Vec<D>& h, const Vec<D>& r1, const Vec<D>& r2) {
+    Vec<D> out;
+    {
+      RoundingGuard guard;
+      const Interval c1 = dot_iv<D>(h.iv, r2.iv);
+      const Interval c2 = dot_iv<D>(h.iv, r1.iv);
+      std::array<Interval, D> w;
+      for (std::size_t i = 0; i < D; ++i) w[i] = c1 * r1.iv[i] - c2 * r2.iv[i];
+      out.iv = normalized_iv<D>(w);
+    }
+    auto hp = h.ex, p1 = r1.ex, p2 = r2.ex;
+    out.ex = std::make_shared<const LazyExact<D>>(std::function<ExactVector<D>()>(
+        [hp, p1, p2] { return exact_combine<D>(hp->get(), p1->get(), p2->get()); }));
+    return out;
+  }
+
+  template <std::size_t D>
+  static Vec<D> add(const Vec<D>& a, const Vec<D>& b) {
+    Vec<D> out;
+    {
+      RoundingGuard guard;
+      std::array<Interval, D> w;
+      for (std::size_t i = 0; i < D; ++i) w[i] = a.iv[i] + b.iv[i];
+      out.iv = normalized_iv<D>(w);
+    }
+    auto pa = a.ex, pb = b.ex;
+    out.ex = std::make_shared<const LazyExact<D>>(
+        std::function<ExactVector<D>()>([pa, pb] { return Exact::add<D>(pa->get(), pb->get()); }));
+    return out;
+  }
+
+  template <std::size_t D>
+  static Vec<D> negate(const Vec<D>& a) {
+    Vec<D> out;
+    for (std::size_t i = 0; i < D; ++i) out.iv[i] = -a.iv[i];
+    auto pa = a.ex;
+    out.ex = std::make_shared<const LazyExact<D>>(
+        std::function<ExactVector<D>()>([pa] { return Exact::negate<D>(pa->get()); }));
+    return out;
+  }
+
+  template <std::size_t D>
+  static std::array<double, D> approx(const Vec<D>& a) {
+    if (a.ex->evaluated()) return Exact::approx<D>(a.exact());
+    std::array<double, D> out;
+    for (std::size_t i = 0; i < D; ++i) out[i] = (a.iv[i].inf() + a.iv[i].sup()) / 2;
+    return out;
+  }
+
+  template <std::size_t D>
+  static const ExactVector<D>& exact(const Vec<D>& a) {
+    return a.exact();
+  }
+
+ private:
+  // mpz_get_d truncates toward zero, so z lies between d and the next
+  // double away from zero.
+  static Interval to_interval(const mpz_class& z) {
+    const double d = z.get_d();
+    if (mpz_cmp_d(z.get_mpz_t(), d) == 0) return Interval(d);
+    const double e = std::nextafter(d, d < 0 || sgn(z) < 0 ? -HUGE_VAL : HUGE_VAL);
+    return Interval(std::fmin(d, e), std::fmax(d, e));
+  }
+
+  template <std::size_t D>
+  static Interval dot_iv(const std::array<Interval, D>& a, const std::array<Interval, D>& b) {
+    Interval s = 0;
+    for (std::size_t i = 0; i < D; ++i) s += a[i] * b[i];
+    return s;
+  }
+
+  // Rescale by a power of two so that the largest magnitude is about 1;
+  // exact for intervals (barring underflow, which interval arithmetic keeps
+  // correct) and harmless for a ray.
+  template <std::size_t D>
+  static std::array<Interval, D> normalized_iv(std::array<Interval, D> v) {
+    double m = 0;
+    for (const auto& x : v) m = std::fmax(m, std::fmax(std::fabs(x.inf()), std::fabs(x.sup())));
+    if (!(m > 0) || !std::isfinite(m)) return v;
+    int e = 0;
+    std::frexp(m, &e);
+    const double s = std::ldexp(1.0, -e);
+    for (auto& x : v) x = x * s;
+    return v;
+  }
+
+  // Intervals of a big exact vector: scale the integers down first so that
+  // their conversion does not overflow.
+  template <std::size_t D>
+  static std::array<Interval, D> scaled_iv(std::array<Interval, D> v, const ExactVector<D>& e) {
+    const long shift = static_cast<long>(bit_length<D>(e)) - 900;
+    if (shift <= 0) return normalized_iv<D>(v);
+    for (std::size_t i = 0; i < D; ++i) {
+      mpz_class lo = e[i], hi = e[i];
+      mpz_fdiv_q_2exp(lo.get_mpz_t(), lo.get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
+      mpz_cdiv_q_2exp(hi.get_mpz_t(), hi.get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
+      v[i] = Interval(to_interval(lo).inf(), to_interval(hi).sup());
+    }
+    return normalized_iv<D>(v);
+  }
+};
+
+}  // namespace nvis
