@@ -1,17 +1,27 @@
 find_package(Catch2 2 REQUIRED)
+find_package(rapidcheck REQUIRED)
 include(Catch)
 
 add_library(nvis_test_main STATIC catch_main.cpp)
 target_link_libraries(nvis_test_main PUBLIC Catch2::Catch2)
 
-# One executable per test file keeps rebuilds short on two cores.
-function(nvis_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE nvis::nvis nvis_test_main ${ARGN})
+# Every tests/test_*.cpp is one executable (short rebuilds on two cores);
+# its test cases are registered with ctest one by one. A test case tagged
+# [slow] is left out of the sanitizer run, which takes the label "fast".
+file(GLOB NVIS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src IN LISTS NVIS_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE nvis::nvis nvis_test_main rapidcheck)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   nvis_warnings(${name})
-  catch_discover_tests(${name} PROPERTIES LABELS "fast")
-endfunction()
+  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "fast")
+  catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_SUFFIX " (slow)" PROPERTIES LABELS "slow")
+endforeach()
 
-nvis_test(test_algebra)
-nvis_test(test_kernels)
-nvis_test(test_face)
+# Extra test directories (CLI protocol tests, the installed-package consumer).
+file(GLOB NVIS_TEST_SUBDIRS CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+foreach(f IN LISTS NVIS_TEST_SUBDIRS)
+  get_filename_component(dir ${f} DIRECTORY)
+  add_subdirectory(${dir})
+endforeach()
