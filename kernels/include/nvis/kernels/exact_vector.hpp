@@ -58,16 +58,16 @@ mpz_class exact_dot(const ExactVector<D>& a, const ExactVector<D>& b) {
   return s;
 }
 
-// The point of the segment r1 r2 on the hyperplane h: (h.r2) r1 - (h.r1) r2.
+// The point of the segment r1 r2 on the hyperplane h: (h.r1) r2 - (h.r2) r1.
 // It is a positive combination of r1 and r2 when h.r1 > 0 > h.r2.
 template <std::size_t D>
 ExactVector<D> exact_combine(const ExactVector<D>& h, const ExactVector<D>& r1, const ExactVector<D>& r2) {
-  const mpz_class c1 = exact_dot(h, r2);
-  const mpz_class c2 = exact_dot(h, r1);
+  const mpz_class c1 = exact_dot(h, r1);
+  const mpz_class c2 = exact_dot(h, r2);
   ExactVector<D> out;
   for (std::size_t i = 0; i < D; ++i) {
-    out[i] = c1 * r1[i];
-    mpz_submul(out[i].get_mpz_t(), c2.get_mpz_t(), r2[i].get_mpz_t());
+    out[i] = c1 * r2[i];
+    mpz_submul(out[i].get_mpz_t(), c2.get_mpz_t(), r1[i].get_mpz_t());
   }
   make_primitive(out);
   return out;

@@ -150,10 +150,10 @@ struct Filtered {
     Vec<D> out;
     {
       RoundingGuard guard;
-      const Interval c1 = dot_iv<D>(h.iv, r2.iv);
-      const Interval c2 = dot_iv<D>(h.iv, r1.iv);
+      const Interval c1 = dot_iv<D>(h.iv, r1.iv);
+      const Interval c2 = dot_iv<D>(h.iv, r2.iv);
       std::array<Interval, D> w;
-      for (std::size_t i = 0; i < D; ++i) w[i] = c1 * r1.iv[i] - c2 * r2.iv[i];
+      for (std::size_t i = 0; i < D; ++i) w[i] = c1 * r2.iv[i] - c2 * r1.iv[i];
       out.iv = normalized_iv<D>(w);
     }
     auto hp = h.ex, p1 = r1.ex, p2 = r2.ex;

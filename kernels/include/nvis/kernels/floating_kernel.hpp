@@ -56,15 +56,15 @@ struct FloatingKernel {
     return sign_of(dot<D>(a, b));
   }
 
-  // (h.r2) r1 - (h.r1) r2, rescaled by a power of two so that chains of
+  // (h.r1) r2 - (h.r2) r1, rescaled by a power of two so that chains of
   // constructions neither overflow nor underflow (rays are defined up to a
   // positive factor, and a power-of-two scaling is exact).
   template <std::size_t D>
   static Vec<D> combine(const Vec<D>& h, const Vec<D>& r1, const Vec<D>& r2) {
-    const T c1 = dot<D>(h, r2);
-    const T c2 = dot<D>(h, r1);
+    const T c1 = dot<D>(h, r1);
+    const T c2 = dot<D>(h, r2);
     Vec<D> out;
-    for (std::size_t i = 0; i < D; ++i) out[i] = c1 * r1[i] - c2 * r2[i];
+    for (std::size_t i = 0; i < D; ++i) out[i] = c1 * r2[i] - c2 * r1[i];
     return normalized<D>(out);
   }
 

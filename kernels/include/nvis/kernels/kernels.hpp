@@ -7,7 +7,7 @@
 //   K::apply<DOut>(f, vecs...)  a vector from a polynomial map of vectors
 //   K::sign_apply(f, vecs...)   sign of a polynomial of vectors
 //   K::sign_dot(a, b)           sign of the inner product
-//   K::combine(h, r1, r2)       (h.r2) r1 - (h.r1) r2: where h cuts r1 r2
+//   K::combine(h, r1, r2)       (h.r1) r2 - (h.r2) r1: where h cuts r1 r2
 //   K::add, K::negate, K::approx
 // Double and Mpfr<bits> may be wrong; Filtered and Exact never are, and
 // always agree (docs/kernels.md).
