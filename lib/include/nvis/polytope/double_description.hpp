@@ -1,0 +1,102 @@
+#pragma once
+// The double description method (Motzkin et al. 1953; Fukuda and Prodon
+// 1996): the extreme rays of {x : g_k . x >= 0 for all k}, built one
+// constraint at a time from the whole space. Each step is the split of the
+// current cone by the constraint's hyperplane, keeping the positive part,
+// with the same combinatorial adjacency test as the Bajaj-Pascucci split.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "nvis/kernels/sign.hpp"
+#include "nvis/polytope/adjacency.hpp"
+#include "nvis/polytope/index_set.hpp"
+
+namespace nvis {
+
+template <std::size_t D, class K>
+class DoubleDescription {
+ public:
+  using Vec = typename K::template Vec<D>;
+
+  DoubleDescription() {
+    for (std::size_t i = 0; i < D; ++i)
+      lineality_.push_back(K::template make_vec<D>([i](auto tag) {
+        using T = typename decltype(tag)::type;
+        std::array<T, D> e;
+        for (auto& x : e) x = T(0);
+        e[i] = T(1);
+        return e;
+      }));
+  }
+
+  // Add the constraint g . x >= 0, known by the index k.
+  void add(const Vec& g, std::size_t k) {
+    if (!cut_lineality(g, k)) cut_rays(g, k);
+    processed_.insert(k);
+  }
+
+  std::size_t lineality_dimension() const { return lineality_.size(); }
+  const std::vector<Vec>& rays() const { return rays_; }
+  // tight()[r]: the constraints ray r lies on.
+  const std::vector<IndexSet>& tight() const { return tight_; }
+
+ private:
+  // While the cone still contains lines, a constraint that is not zero on
+  // them turns one of them into a ray and projects the rest along it.
+  bool cut_lineality(const Vec& g, std::size_t k) {
+    std::size_t pick = lineality_.size();
+    Sign s = Sign::Zero;
+    for (std::size_t i = 0; i < lineality_.size() && pick == lineality_.size(); ++i)
+      if ((s = K::sign_dot(g, lineality_[i])) != Sign::Zero) pick = i;
+    if (pick == lineality_.size()) return false;
+    const Vec w = s == Sign::Positive ? lineality_[pick] : K::negate(lineality_[pick]);
+    lineality_.erase(lineality_.begin() + static_cast<std::ptrdiff_t>(pick));
+    for (auto& l : lineality_)
+      if (K::sign_dot(g, l) != Sign::Zero) l = K::combine(g, w, l);
+    for (std::size_t r = 0; r < rays_.size(); ++r) {
+      if (K::sign_dot(g, rays_[r]) != Sign::Zero) rays_[r] = K::combine(g, w, rays_[r]);
+      tight_[r].insert(k);
+    }
+    rays_.push_back(w);
+    tight_.push_back(processed_);
+    return true;
+  }
+
+  void cut_rays(const Vec& g, std::size_t k) {
+    std::vector<std::uint32_t> pos, neg, all;
+    std::vector<Sign> sign(rays_.size());
+    for (std::size_t r = 0; r < rays_.size(); ++r) {
+      sign[r] = K::sign_dot(g, rays_[r]);
+      all.push_back(static_cast<std::uint32_t>(r));
+      if (sign[r] == Sign::Positive) pos.push_back(static_cast<std::uint32_t>(r));
+      if (sign[r] == Sign::Negative) neg.push_back(static_cast<std::uint32_t>(r));
+    }
+    const std::size_t pointed_dim = D - lineality_.size();
+    const std::size_t min_common = pointed_dim >= 2 ? pointed_dim - 2 : 0;
+    std::vector<Vec> rays;
+    std::vector<IndexSet> tight;
+    for (std::uint32_t p : pos)
+      for (std::uint32_t q : neg)
+        if (adjacent(tight_, p, q, all, min_common)) {
+          rays.push_back(K::combine(g, rays_[p], rays_[q]));
+          tight.push_back(tight_[p] & tight_[q]);
+          tight.back().insert(k);
+        }
+    for (std::size_t r = 0; r < rays_.size(); ++r) {
+      if (sign[r] == Sign::Negative) continue;
+      rays.push_back(rays_[r]);
+      tight.push_back(tight_[r]);
+      if (sign[r] == Sign::Zero) tight.back().insert(k);
+    }
+    rays_ = std::move(rays);
+    tight_ = std::move(tight);
+  }
+
+  std::vector<Vec> lineality_;
+  std::vector<Vec> rays_;
+  std::vector<IndexSet> tight_;
+  IndexSet processed_;
+};
+
+}  // namespace nvis

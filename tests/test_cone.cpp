@@ -1,0 +1,122 @@
+// Cones of the line space: hull, split, lattice and validator, on every
+// certified kernel, with Filtered and Exact required to agree exactly.
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "nvis/geometry/line_space.hpp"
+#include "nvis/kernels/kernels.hpp"
+#include "nvis/polytope/lattice.hpp"
+#include "nvis/polytope/split.hpp"
+#include "nvis/polytope/validate.hpp"
+
+using namespace nvis;
+
+namespace {
+
+// The standard simplex conv(0, e_1, ..., e_(n-1)) at x_n = h.
+template <std::size_t n>
+std::vector<HPoint<n>> standard_simplex(double h) {
+  std::vector<HPoint<n>> pts;
+  for (std::size_t i = 0; i < n; ++i) {
+    Point<n> p{};
+    if (i > 0) p[i - 1] = 1;
+    p[n - 1] = h;
+    pts.push_back(homogeneous<n>(p));
+  }
+  return pts;
+}
+
+template <class K, std::size_t n>
+std::vector<typename K::template Vec<line_space_dim<n>>> simplex_lines() {
+  std::vector<typename K::template Vec<line_space_dim<n>>> g;
+  for (const auto& a : standard_simplex<n>(0))
+    for (const auto& b : standard_simplex<n>(1)) g.push_back(line_vec<K, n>(a, b));
+  return g;
+}
+
+template <class K, std::size_t D>
+typename K::template Vec<D> random_vec(std::mt19937& rng, int range) {
+  std::uniform_int_distribution<int> d(-range, range);
+  std::array<double, D> a;
+  for (auto& x : a) x = d(rng);
+  return K::template make_vec<D>([a](auto tag) {
+    using T = typename decltype(tag)::type;
+    std::array<T, D> r;
+    for (std::size_t i = 0; i < D; ++i) r[i] = T(a[i]);
+    return r;
+  });
+}
+
+}  // namespace
+
+TEST_CASE("hull of a square cone") {
+  std::vector<Exact::Vec<3>> g;
+  for (int sx : {-1, 1})
+    for (int sy : {-1, 1}) {
+      const double x = sx, y = sy;
+      g.push_back(Exact::make_vec<3>([x, y](auto tag) {
+        using T = typename decltype(tag)::type;
+        return std::array<T, 3>{T(x), T(y), T(1)};
+      }));
+    }
+  g.push_back(g[0]);  // duplicate, dropped
+  const auto c = Cone<3, Exact>::hull(g);
+  CHECK(c.num_vertices() == 4);
+  CHECK(c.num_facets() == 4);
+  CHECK(c.edges().size() == 4);
+  const auto r = validate(c, true);
+  INFO((r.ok() ? "" : r.problems.front()));
+  CHECK(r.ok());
+  CHECK(r.f_vector == std::vector<std::size_t>{4, 4});
+}
+
+TEST_CASE("minimal polytope of two standard triangles: f-vector (9,30,47,36,12)") {
+  const auto c = Cone<6, Filtered>::hull(simplex_lines<Filtered, 3>());
+  const auto r = validate(c, true);
+  INFO((r.ok() ? "" : r.problems.front()));
+  REQUIRE(r.ok());
+  CHECK(r.f_vector == std::vector<std::size_t>{9, 30, 47, 36, 12});
+}
+
+TEST_CASE("minimal polytope of two standard tetrahedra: f-vector of the issue") {
+  const auto c = Cone<10, Filtered>::hull(simplex_lines<Filtered, 4>());
+  const auto r = validate(c, true);
+  INFO((r.ok() ? "" : r.problems.front()));
+  REQUIRE(r.ok());
+  CHECK(r.f_vector == std::vector<std::size_t>{16, 108, 406, 940, 1392, 1316, 760, 240, 32});
+}
+
+TEST_CASE("split chains: both parts valid, Filtered and Exact identical") {
+  std::mt19937 rng(7);
+  auto cf = Cone<6, Filtered>::hull(simplex_lines<Filtered, 3>());
+  auto ce = Cone<6, Exact>::hull(simplex_lines<Exact, 3>());
+  for (int step = 0; step < 30; ++step) {
+    std::mt19937 r2 = rng;
+    const auto hf = random_vec<Filtered, 6>(rng, 3);
+    const auto he = random_vec<Exact, 6>(r2, 3);
+    auto sf = split(cf, hf);
+    auto se = split(ce, he);
+    REQUIRE(sf.positive.has_value() == se.positive.has_value());
+    REQUIRE(sf.negative.has_value() == se.negative.has_value());
+    for (auto* part : {&sf.positive, &sf.negative})
+      if (*part) {
+        const auto rep = validate(**part);
+        INFO((rep.ok() ? "" : rep.problems.front()));
+        REQUIRE(rep.ok());
+      }
+    // Follow the larger part so the chain stays interesting.
+    const bool pos = sf.positive && (!sf.negative || sf.positive->num_vertices() >= sf.negative->num_vertices());
+    auto& nf = pos ? sf.positive : sf.negative;
+    auto& ne = pos ? se.positive : se.negative;
+    REQUIRE(nf->num_vertices() == ne->num_vertices());
+    REQUIRE(nf->num_facets() == ne->num_facets());
+    REQUIRE(nf->edges() == ne->edges());
+    for (std::size_t v = 0; v < nf->num_vertices(); ++v) REQUIRE(nf->facets_of(v) == ne->facets_of(v));
+    cf = *nf;
+    ce = *ne;
+  }
+  const auto r = validate(ce, true);
+  INFO((r.ok() ? "" : r.problems.front()));
+  CHECK(r.ok());
+}
