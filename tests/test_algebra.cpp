@@ -49,3 +49,102 @@ TEST_CASE("Theorem 2: L1 ^ delta(L2) is the inner product, for any bivectors") {
   check_theorem2<5>(rng);
   check_theorem2<6>(rng);
 }
+
+TEST_CASE("Example 2 and Exercise 1: Plucker coordinates are the bivector a ^ b") {
+  const double xa = 1, ya = -2, za = 3, xb = 4, yb = 5, zb = -6;
+  const Vector<4, long long> a{{1, -2, 3, 1}}, b{{4, 5, -6, 1}};
+  const auto p = plucker(wedge(a, b));
+  const std::array<long long, 6> expected{
+      static_cast<long long>(xb - xa),           static_cast<long long>(yb - ya),
+      static_cast<long long>(zb - za),           static_cast<long long>(ya * zb - yb * za),
+      static_cast<long long>(za * xb - zb * xa), static_cast<long long>(xa * yb - xb * ya)};
+  REQUIRE(p == expected);
+}
+
+TEST_CASE("Exercise 3: the Plucker relation is the exterior product of the two lines") {
+  std::mt19937 rng(3);
+  for (int t = 0; t < 200; ++t) {
+    const auto l1 = random_bivector<4>(rng), l2 = random_bivector<4>(rng);
+    const long long relation = plucker_product(plucker(l1), plucker(l2));
+    const long long w = pseudoscalar_coordinate(wedge(l1, l2));
+    // The paper's relation is L1 ^ L2 up to one fixed sign.
+    REQUIRE(relation == -w);
+  }
+}
+
+namespace {
+
+template <std::size_t N>
+Vector<N, long long> random_vector(std::mt19937& rng) {
+  std::uniform_int_distribution<int> d(-9, 9);
+  Vector<N, long long> v;
+  for (auto& x : v.c) x = d(rng);
+  return v;
+}
+
+template <std::size_t N>
+void check_theorem1(std::mt19937& rng) {
+  for (int t = 0; t < 100; ++t) {
+    const auto l = wedge(random_vector<N>(rng), random_vector<N>(rng));
+    REQUIRE(is_decomposable(l));  // a ^ b is a blade
+    // The sum of two blades spanning independent planes is not, once N >= 4.
+    if constexpr (N >= 4) {
+      const auto m = l + wedge(random_vector<N>(rng), random_vector<N>(rng));
+      // The Plucker-type relations: m is a blade iff m ^ m vanishes, and a
+      // random sum of two blades is almost never one.
+      bool all_zero = true;
+      for (const auto& x : wedge(m, m).c) all_zero = all_zero && x == 0;
+      REQUIRE(is_decomposable(m) == all_zero);
+      const auto two_lines = wedge(random_vector<N>(rng), random_vector<N>(rng));
+      const Bivector<N, long long> e01 = [] {
+        Bivector<N, long long> b;
+        b.c[0] = 1;  // e0^e1
+        return b;
+      }();
+      const Bivector<N, long long> e23 = [] {
+        Bivector<N, long long> b;
+        b.c[blade_index<N, 2>(0b1100)] = 1;  // e2^e3
+        return b;
+      }();
+      REQUIRE_FALSE(is_decomposable(e01 + e23));
+      REQUIRE(is_decomposable(two_lines));
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Theorem 1: a bivector is a line iff M ^ M = 0, both ways") {
+  std::mt19937 rng(1);
+  check_theorem1<3>(rng);
+  check_theorem1<4>(rng);
+  check_theorem1<5>(rng);
+  check_theorem1<6>(rng);
+}
+
+TEST_CASE("Exercise 5: e0^e1 + e2^e3 is not a line of the 3-space") {
+  Bivector<4, long long> m;  // blades e01 e02 e03 e12 e13 e23
+  m.c[0] = 1;
+  m.c[5] = 1;
+  REQUIRE_FALSE(is_decomposable(m));
+  REQUIRE(pseudoscalar_coordinate(wedge(m, m)) == 2);
+  // It still defines a hyperplane of the line space (Theorem 2 holds for any
+  // bivector): the lines it is orthogonal to are those meeting both e0^e1
+  // and e2^e3.
+  const Vector<4, long long> a{{1, 0, 0, 0}}, c{{0, 0, 1, 0}};
+  REQUIRE(inner(m, wedge(a, c)) == 0);
+}
+
+TEST_CASE("duality: delta is an isomorphism, delta(l) ^ ... matches the pseudoscalar") {
+  std::mt19937 rng(5);
+  for (int t = 0; t < 50; ++t) {
+    const auto l = random_bivector<5>(rng);
+    const auto d = dual(l);
+    bool nonzero = false;
+    for (auto x : l.c) nonzero = nonzero || x != 0;
+    bool dnonzero = false;
+    for (auto x : d.c) dnonzero = dnonzero || x != 0;
+    REQUIRE(nonzero == dnonzero);
+    REQUIRE(pseudoscalar_coordinate(wedge(l, d)) == -inner(l, l));
+  }
+}

@@ -1,15 +1,160 @@
+// Faces and Theorem 3, against an independent exact computation.
 #include <catch2/catch.hpp>
+#include <gmpxx.h>
+
+#include <random>
 
 #include "nvis/geometry/stabs.hpp"
 #include "nvis/kernels/kernels.hpp"
 
 using namespace nvis;
 
+namespace {
+
+// Independent judge: solve P + t (Q - P) = sum l_i V_i, sum l_i = 1 exactly
+// with rationals for a simplex face (n vertices), by Gaussian elimination on
+// the (n+1) x (n+1) system in the unknowns (l_1..l_n, t).
+template <std::size_t n>
+Stab judge_simplex(const Point<n>& p, const Point<n>& q, const std::vector<Point<n>>& v) {
+  constexpr std::size_t m = n + 1;
+  std::vector<std::vector<mpq_class>> a(m, std::vector<mpq_class>(m + 1));
+  for (std::size_t r = 0; r < n; ++r) {
+    for (std::size_t i = 0; i < n; ++i) a[r][i] = v[i][r];
+    a[r][n] = mpq_class(p[r]) - mpq_class(q[r]);  // -(Q - P) t
+    a[r][m] = p[r];
+  }
+  for (std::size_t i = 0; i < n; ++i) a[n][i] = 1;
+  a[n][m] = 1;
+  std::size_t rank = 0;
+  std::vector<std::size_t> pivot_col;
+  for (std::size_t c = 0; c < m && rank < m; ++c) {
+    std::size_t r = rank;
+    while (r < m && a[r][c] == 0) ++r;
+    if (r == m) continue;
+    std::swap(a[r], a[rank]);
+    for (std::size_t k = 0; k < m; ++k)
+      if (k != rank && a[k][c] != 0) {
+        const mpq_class f = a[k][c] / a[rank][c];
+        for (std::size_t j = c; j <= m; ++j) a[k][j] -= f * a[rank][j];
+      }
+    pivot_col.push_back(c);
+    ++rank;
+  }
+  if (rank < m) {
+    // Either the line lies in the face's plane or is parallel to it.
+    for (std::size_t r = rank; r < m; ++r)
+      if (a[r][m] != 0) return Stab::Miss;  // parallel: no intersection
+    return Stab::InPlane;
+  }
+  bool zero = false;
+  for (std::size_t r = 0; r < m; ++r) {
+    if (pivot_col[r] == n) continue;  // t
+    const mpq_class l = a[r][m] / a[r][pivot_col[r]];
+    if (l < 0) return Stab::Miss;
+    zero = zero || l == 0;
+  }
+  return zero ? Stab::Boundary : Stab::Interior;
+}
+
+template <std::size_t n>
+Point<n> grid_point(std::mt19937& rng, int range) {
+  std::uniform_int_distribution<int> d(-range, range);
+  Point<n> p;
+  for (auto& x : p) x = d(rng);
+  return p;
+}
+
+template <std::size_t n>
+void check_theorem3(std::mt19937& rng, int cases) {
+  int checked = 0;
+  for (int t = 0; t < cases; ++t) {
+    std::vector<Point<n>> v;
+    for (std::size_t i = 0; i < n; ++i) v.push_back(grid_point<n>(rng, 2));
+    Face<n> f;
+    try {
+      f = make_face<Exact, n>(v);
+    } catch (const Error&) {
+      continue;  // degenerate simplex
+    }
+    const Point<n> p = grid_point<n>(rng, 3), q = grid_point<n>(rng, 3);
+    if (p == q) continue;
+    const Stab expect = judge_simplex<n>(p, q, v);
+    REQUIRE(stabs<Exact, n>(p, q, f) == expect);
+    REQUIRE(stabs<Filtered, n>(p, q, f) == expect);
+    // Reversing the line flips every sign but not the verdict (Exercise 4).
+    REQUIRE(stabs<Filtered, n>(q, p, f) == expect);
+    ++checked;
+  }
+  REQUIRE(checked > cases / 4);
+}
+
+}  // namespace
+
 TEST_CASE("Exercise 4: triangle ABC and the lines PQ, RP, PR, QP") {
   const auto f = make_face<Filtered, 3>({{1, 0, 0}, {2, 1, 1}, {1, 0, 2}});
   REQUIRE(f.boundary.size() == 3);
   const Point<3> P{0, 1, 1}, Q{2, 0, 2}, R{4, 0, 4};
-  INFO(to_string(stabs<Exact, 3>(P, Q, f)));
-  INFO(to_string(stabs<Exact, 3>(R, P, f)));
-  CHECK(stabs<Exact, 3>(P, Q, f) == stabs<Exact, 3>(Q, P, f));
+  // PQ meets the plane x - y = 1 at (4/3, 1/3, 5/3), on the edge BC.
+  CHECK(stabs<Exact, 3>(P, Q, f) == Stab::Boundary);
+  CHECK(stabs<Exact, 3>(R, P, f) == Stab::Miss);
+  // PR and QP are RP and PQ reversed: all signs flip, the verdicts stay.
+  CHECK(stabs<Exact, 3>(P, R, f) == Stab::Miss);
+  CHECK(stabs<Exact, 3>(Q, P, f) == Stab::Boundary);
+}
+
+TEST_CASE("Theorem 3 agrees with an exact segment-simplex intersection, n = 2..5") {
+  std::mt19937 rng(11);
+  check_theorem3<2>(rng, 400);
+  check_theorem3<3>(rng, 400);
+  check_theorem3<4>(rng, 300);
+  check_theorem3<5>(rng, 200);
+}
+
+TEST_CASE("faces drop points that are not extreme") {
+  const auto f = make_face<Filtered, 3>({{0, 0, 1}, {2, 0, 1}, {1, 0, 1}, {2, 2, 1}, {0, 2, 1}, {1, 1, 1}, {0, 0, 1}});
+  CHECK(f.vertices.size() == 4);
+  CHECK(f.boundary.size() == 4);
+  const auto s = make_face<Exact, 2>({{0, 0}, {1, 1}, {3, 3}, {2, 2}});
+  CHECK(s.vertices == std::vector<Point<2>>{{0, 0}, {3, 3}});
+}
+
+TEST_CASE("bad faces and lines get an error that names the rule") {
+  auto rule_of = [](auto&& f) -> std::string {
+    try {
+      f();
+    } catch (const Error& e) {
+      return e.rule();
+    }
+    return "none";
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK(rule_of([&] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, nan}, {0, 1, 0}}); }) == "point.finite");
+  CHECK(rule_of([&] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, inf}, {0, 1, 0}}); }) == "point.finite");
+  CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}}); }) == "face.too_few_points");
+  CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 0, 0}}); }) == "face.too_few_points");
+  CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}); }) == "face.degenerate");
+  CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}); }) == "face.not_planar");
+  CHECK(rule_of([] { make_face<Filtered, 2>({{0, 0}, {0, 0}}); }) == "face.too_few_points");
+  const auto f = make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  CHECK(rule_of([&] { stabs<Filtered, 3>({1, 1, 1}, {1, 1, 1}, f); }) == "line.distinct_points");
+  CHECK(rule_of([&] { stabs<Filtered, 3>({1, 1, nan}, {1, 2, 1}, f); }) == "point.finite");
+  // A near-planar face (off by one unit in the last place) is not planar.
+  CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0x1p-1074}}); }) ==
+        "face.not_planar");
+}
+
+TEST_CASE("faces built at extreme magnitudes agree between Filtered and Exact") {
+  for (double s : {1e-300, 1e-200, 1e200, 1e300}) {
+    const std::vector<Point<3>> v{{0, 0, s}, {s, 0, s}, {0, s, s}};
+    const auto fe = make_face<Exact, 3>(v);
+    const auto ff = make_face<Filtered, 3>(v);
+    REQUIRE(fe.vertices == ff.vertices);
+    const Point<3> p{s / 4, s / 4, 0}, q{s / 4, s / 4, 2 * s};
+    REQUIRE(stabs<Exact, 3>(p, q, fe) == Stab::Interior);
+    REQUIRE(stabs<Filtered, 3>(p, q, ff) == Stab::Interior);
+    const Point<3> r{s, s, 0}, t{0, 0, 2 * s};  // through the middle of edge (s,0)-(0,s)
+    REQUIRE(stabs<Exact, 3>(r, t, fe) == Stab::Boundary);
+    REQUIRE(stabs<Filtered, 3>(r, t, ff) == Stab::Boundary);
+  }
 }
