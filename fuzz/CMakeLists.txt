@@ -1,1 +1,31 @@
+# The fuzz harness (docs/fuzzing.md): one set of checks (nvis_fuzz/), a
+# deterministic seeded driver run by ctest, and libFuzzer targets built only
+# with -DNVIS_LIBFUZZER=ON and clang (scripts/build-fuzzers.sh).
+add_library(nvis_fuzz_checks INTERFACE)
+target_include_directories(nvis_fuzz_checks INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nvis_fuzz_checks INTERFACE nvis::nvis)
 
+add_executable(nvis-fuzz driver/nvis_fuzz.cpp)
+target_link_libraries(nvis-fuzz PRIVATE nvis_fuzz_checks)
+nvis_warnings(nvis-fuzz)
+
+# About a minute in Release over all four dimensions; the sanitizer run
+# ("fast") takes a short smoke run of the same driver.
+set(NVIS_FUZZ_CASES 400 CACHE STRING "Seeded fuzz cases per dimension run by ctest")
+add_test(NAME nvis-fuzz COMMAND nvis-fuzz --seed 1 --cases ${NVIS_FUZZ_CASES} --dim all)
+set_tests_properties(nvis-fuzz PROPERTIES LABELS "slow" TIMEOUT 600)
+add_test(NAME nvis-fuzz-smoke COMMAND nvis-fuzz --seed 2 --cases 20 --dim all)
+set_tests_properties(nvis-fuzz-smoke PROPERTIES LABELS "fast" TIMEOUT 600)
+
+option(NVIS_LIBFUZZER "Build the libFuzzer targets (needs clang)" OFF)
+if(NVIS_LIBFUZZER)
+  file(GLOB NVIS_FUZZ_TARGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/targets/fuzz_*.cpp)
+  foreach(src IN LISTS NVIS_FUZZ_TARGETS)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE nvis_fuzz_checks)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -g)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    nvis_warnings(${name})
+  endforeach()
+endif()

@@ -162,19 +162,14 @@ struct Filtered {
     return out;
   }
 
+  // A positive sum depends on the representatives, and a vector's interval
+  // and its exact value are different positive multiples of one ray (a power
+  // of two against a gcd), so summing the intervals would enclose another ray
+  // than the exact sum (tests/test_fuzz_regressions.cpp). The sum is taken of
+  // the exact values, and its interval derived from it.
   template <std::size_t D>
   static Vec<D> add(const Vec<D>& a, const Vec<D>& b) {
-    Vec<D> out;
-    {
-      RoundingGuard guard;
-      std::array<Interval, D> w;
-      for (std::size_t i = 0; i < D; ++i) w[i] = a.iv[i] + b.iv[i];
-      out.iv = normalized_iv<D>(w);
-    }
-    auto pa = a.ex, pb = b.ex;
-    out.ex = std::make_shared<const LazyExact<D>>(
-        std::function<ExactVector<D>()>([pa, pb] { return Exact::add<D>(pa->get(), pb->get()); }));
-    return out;
+    return from_exact<D>(Exact::add<D>(a.exact(), b.exact()));
   }
 
   template <std::size_t D>
