@@ -1,0 +1,27 @@
+# `nvis shadows`: scenes, Embree ray casting, sampled and exact shading,
+# images. nvis_shadows holds everything but the command line, so the tests
+# (tests/test_scene*.cpp, tests/test_shading*.cpp) link it directly.
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(tinyobjloader REQUIRED)
+
+set(NVIS_SHADOWS_SOURCES image.cpp progress.cpp ray_scene.cpp render.cpp exact_method.cpp run.cpp)
+add_library(nvis_shadows STATIC ${NVIS_SHADOWS_SOURCES})
+target_include_directories(nvis_shadows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. /usr/include/stb)
+target_link_libraries(nvis_shadows PUBLIC nvis::nvis embree TBB::tbb tinyobjloader::tinyobjloader_double
+                                          nlohmann_json::nlohmann_json)
+nvis_warnings(nvis_shadows)
+
+target_sources(nvis_cli PRIVATE command.cpp)
+target_link_libraries(nvis_cli PRIVATE nvis_shadows)
+
+# The default scene's large mesh is generated, not committed: at build time
+# next to the scene files, where scenes/default.json expects it.
+set(NVIS_DEFAULT_MESH ${PROJECT_SOURCE_DIR}/scenes/default/lattice.obj)
+add_executable(nvis_make_scenes make_scenes.cpp)
+nvis_warnings(nvis_make_scenes)
+add_custom_command(OUTPUT ${NVIS_DEFAULT_MESH}
+                   COMMAND nvis_make_scenes ${NVIS_DEFAULT_MESH}
+                   DEPENDS nvis_make_scenes
+                   COMMENT "Generating the default scene's mesh")
+add_custom_target(nvis_scenes ALL DEPENDS ${NVIS_DEFAULT_MESH})

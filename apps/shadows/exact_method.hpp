@@ -1,0 +1,33 @@
+#pragma once
+// The plug for the exact method (issue 5's line-space visibility): build
+// whatever the method needs for a scene, and return it as a
+// LightVisibility. exact_method.cpp holds the implementation; until the
+// from-point query exists it throws Error("shadows.exact_unavailable").
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "nvis/scene/light_visibility.hpp"
+#include "nvis/scene/scene.hpp"
+#include "shadows/render.hpp"
+
+namespace nvis::shadows {
+
+struct ExactOptions {
+  std::string kernel = "filtered";  // filtered | exact | double
+  std::string precompute = "all";   // all | visible (only receivers the frame sees)
+  std::string cache;                // file for the precomputation, or empty
+  int threads = 0;
+  const Frame* frame = nullptr;     // for precompute = visible
+};
+
+struct ExactMethod {
+  std::unique_ptr<scene::LightVisibility> visibility;
+  double precompute_seconds = 0;    // 0 when loaded from the cache
+  std::size_t bsp_inner_nodes = 0;  // over all (light, receiver) trees
+  bool from_cache = false;
+};
+
+ExactMethod make_exact_method(const scene::Scene& scene, const ExactOptions& options);
+
+}  // namespace nvis::shadows

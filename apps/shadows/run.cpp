@@ -1,0 +1,168 @@
+#include "shadows/run.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+
+#include "nvis/kernels/error.hpp"
+#include "nvis/scene/hash.hpp"
+#include "nvis/scene/load.hpp"
+#include "shadows/exact_method.hpp"
+#include "shadows/render.hpp"
+
+namespace nvis::shadows {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+template <class F>
+double timed(F f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void report_scene(const scene::Scene& s) {
+  const auto& st = s.stats;
+  std::fprintf(stderr,
+               "scene %s: %zu polygons from %zu faces (%zu kept, %zu triangulated into %zu triangles, "
+               "%zu degenerate dropped), %zu light(s), %dx%d\n",
+               s.source.c_str(), s.faces.size(), st.faces_read, st.kept, st.triangulated, st.triangles,
+               st.degenerate, s.lights.size(), s.camera.width, s.camera.height);
+}
+
+struct Context {
+  const ShadowsOptions& o;
+  const scene::Scene& scene;
+  const RayScene& rays;
+  const Frame& frame;
+  double primary_seconds;
+  std::optional<Image> reference;
+  std::vector<ImageResult> results;
+};
+
+RenderOptions render_options(const ShadowsOptions& o, std::uint64_t seed) {
+  RenderOptions r;
+  r.threads = o.threads;
+  r.seed = seed;
+  return r;
+}
+
+// Renders the reference, or reads it back when this scene, sample count
+// and seed were rendered before.
+void make_reference(Context& c) {
+  const int n = c.o.reference_spp;
+  const std::uint64_t seed = c.o.seed ^ 0x9e3779b97f4a7c15ull;
+  const fs::path cached = fs::path(c.o.out) / ("reference-" + scene::hex(scene::image_hash(c.scene)) + "-" +
+                                               std::to_string(n) + "spp-" + std::to_string(seed) + ".pfm");
+  if (fs::exists(cached)) {
+    c.reference = read_pfm(cached.string());
+    std::fprintf(stderr, "reference: %s (cached)\n", cached.c_str());
+  } else {
+    double t = timed([&] { c.reference = shade_sampled(c.scene, c.rays, c.frame, n, render_options(c.o, seed)); });
+    write_pfm(cached.string(), *c.reference);
+    std::fprintf(stderr, "reference: %d spp in %.2f s\n", n, t + c.primary_seconds);
+  }
+  write_png((fs::path(c.o.out) / ("reference_" + std::to_string(n) + "spp.png")).string(), *c.reference,
+            c.scene.exposure);
+}
+
+void record(Context& c, ImageResult r, const Image& image) {
+  r.file = (fs::path(c.o.out) / (r.name + ".png")).string();
+  write_png(r.file, image, c.scene.exposure);
+  if (c.reference) {
+    r.rmse = rmse(image, *c.reference, c.scene.exposure);
+    r.psnr = psnr(image, *c.reference, c.scene.exposure);
+    const Image d = difference(image, *c.reference, c.scene.exposure, c.o.diff_gain);
+    write_png((fs::path(c.o.out) / ("diff_" + r.name + ".png")).string(), d, 1.0);
+  }
+  c.results.push_back(std::move(r));
+}
+
+void render_sampled(Context& c) {
+  for (const int spp : c.o.spp) {
+    Image image;
+    ImageResult r;
+    r.name = "sampled_" + std::to_string(spp) + "spp";
+    r.spp = spp;
+    r.seconds = c.primary_seconds +
+                timed([&] { image = shade_sampled(c.scene, c.rays, c.frame, spp, render_options(c.o, c.o.seed)); });
+    record(c, std::move(r), image);
+  }
+}
+
+ExactMethod build_exact(const Context& c) {
+  ExactOptions eo;
+  eo.kernel = c.o.kernel;
+  eo.precompute = c.o.precompute;
+  eo.cache = c.o.cache.empty() ? (fs::path(c.o.out) / ("visibility-" + scene::hex(scene::geometry_hash(c.scene)) +
+                                                      ".nvis")).string()
+                               : c.o.cache;
+  eo.threads = c.o.threads;
+  eo.frame = &c.frame;
+  ExactMethod m = make_exact_method(c.scene, eo);
+  std::fprintf(stderr, "exact: %zu BSP inner nodes, precomputation %.2f s%s\n", m.bsp_inner_nodes,
+               m.precompute_seconds, m.from_cache ? " (from cache)" : "");
+  return m;
+}
+
+void render_exact(Context& c, const ExactMethod& m) {
+  Image image;
+  ImageResult r;
+  r.name = "exact";
+  r.seconds = c.primary_seconds +
+              timed([&] { image = shade_exact(c.scene, c.frame, *m.visibility, render_options(c.o, c.o.seed)); });
+  record(c, std::move(r), image);
+}
+
+void write_results(const Context& c) {
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("%-22s %6s %10s %12s %9s  %s\n", "image", "spp", "time [s]", "RMSE", "PSNR [dB]", "file");
+  for (const auto& r : c.results) {
+    std::printf("%-22s %6d %10.3f %12.6g %9.2f  %s\n", r.name.c_str(), r.spp, r.seconds, r.rmse, r.psnr,
+                r.file.c_str());
+    rows.push_back({{"name", r.name}, {"spp", r.spp}, {"seconds", r.seconds}, {"file", r.file}});
+    if (r.rmse >= 0) rows.back()["rmse"] = r.rmse, rows.back()["psnr"] = r.psnr;
+  }
+  const nlohmann::json doc{{"scene", c.scene.source},
+                           {"polygons", c.scene.faces.size()},
+                           {"width", c.scene.camera.width},
+                           {"height", c.scene.camera.height},
+                           {"threads", c.o.threads},
+                           {"primary_seconds", c.primary_seconds},
+                           {"reference_spp", c.reference ? c.o.reference_spp : 0},
+                           {"images", rows}};
+  const fs::path file = fs::path(c.o.out) / "results.json";
+  std::ofstream(file) << doc.dump(2) << "\n";
+  std::printf("results: %s\n", file.c_str());
+}
+
+}  // namespace
+
+int run_shadows(const ShadowsOptions& o) {
+  const scene::Scene s = scene::load_scene(o.scene_file);
+  report_scene(s);
+  fs::create_directories(o.out);
+  std::optional<RayScene> rays;
+  const double build = timed([&] { rays.emplace(s); });
+  Frame frame;
+  const double primary = timed([&] { frame = trace_primary(s, *rays, render_options(o, o.seed)); });
+  std::fprintf(stderr, "Embree BVH %.3f s, primary rays %.3f s\n", build, primary);
+  Context c{o, s, *rays, frame, primary, std::nullopt, {}};
+  // The exact method is built first, so that it fails before the long renders.
+  std::optional<ExactMethod> exact;
+  if (o.method != "sampled") exact = build_exact(c);
+  if (o.reference_spp > 0) make_reference(c);
+  if (exact) render_exact(c, *exact);
+  if (o.method != "exact") render_sampled(c);
+  write_results(c);
+  return 0;
+}
+
+}  // namespace nvis::shadows
