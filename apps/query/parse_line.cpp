@@ -57,17 +57,24 @@ std::optional<ParsedLine> parse_without_overflows(std::string text) {
   return ParsedLine{nlohmann::json::parse(text, nullptr, false), first};
 }
 
+Error not_json(const std::string& line, const nlohmann::json::exception& e) {
+  std::string message = std::string("the line is not valid JSON: ") + e.what();
+  if (line.find("NaN") != std::string::npos || line.find("Infinity") != std::string::npos)
+    message += " (NaN and infinities are not JSON numbers, and the protocol refuses them)";
+  return Error("json.parse", message);
+}
+
 }  // namespace
 
 ParsedLine parse_line(const std::string& line) {
   try {
     return ParsedLine{nlohmann::json::parse(line), std::nullopt};
   } catch (const nlohmann::json::out_of_range& e) {
-    if (e.id != number_overflow_id) throw Error("json.parse", std::string("the line is not valid JSON: ") + e.what());
+    if (e.id != number_overflow_id) throw not_json(line, e);
     if (auto repaired = parse_without_overflows(line)) return *std::move(repaired);
     throw Error("number.range", "the line has a number outside the double range");
   } catch (const nlohmann::json::exception& e) {
-    throw Error("json.parse", std::string("the line is not valid JSON: ") + e.what());
+    throw not_json(line, e);
   }
 }
 
