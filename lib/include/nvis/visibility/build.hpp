@@ -1,0 +1,177 @@
+#pragma once
+// Building the visibility structure (bsp.hpp): P_AB - U P_ABOi by BSP set
+// operations (Naylor, Amanatides and Thibault 1990) with the Bajaj-Pascucci
+// split. Each occluder is inserted into every visible leaf of every piece.
+// Its blocked set is the union of two convex classes (all signs >= 0, all
+// <= 0, blocker.hpp); a cell meets class s only if every hyperplane of the
+// occluder has a vertex of the cell strictly on side s, which is checked
+// before any split, so a cell the occluder cannot touch is left alone. A cell
+// that meets both classes is split by the first hyperplane (the classes lie
+// on opposite sides of it); then a chain of splits keeps the part on side s
+// of each hyperplane in turn, leaving the other parts visible, and labels
+// what remains occluded. New cells proven to hold no real line
+// (grassmann.hpp) become empty leaves and are never split again.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nvis/polytope/split.hpp"
+#include "nvis/visibility/bsp.hpp"
+#include "nvis/visibility/grassmann.hpp"
+
+namespace nvis {
+
+namespace detail {
+
+template <class K, std::size_t n>
+class BspBuilder {
+ public:
+  using Cell = LineCone<K, n>;
+  explicit BspBuilder(VisibilityStructure<K, n>& s) : s_(s) {}
+
+  void build() {
+    for (std::uint32_t p = 0; p < s_.shaft.pieces.size(); ++p) {
+      s_.roots.push_back(add_leaf(s_.shaft.pieces[p].cone));
+      std::vector<std::uint32_t> frontier{s_.roots.back()};
+      for (std::uint32_t o = 0; o < s_.occluders.size(); ++o) frontier = insert_occluder(p, o, frontier);
+    }
+    count_nodes(s_);
+  }
+
+ private:
+  std::vector<std::uint32_t> insert_occluder(std::uint32_t p, std::uint32_t o, const std::vector<std::uint32_t>& frontier) {
+    const auto& piece = s_.shaft.pieces[p];
+    auto b = make_blocker<K, n>(s_.shaft, piece, s_.occluders[o], s_.options.cull);
+    if (!b) {
+      ++s_.stats.culled_empty;
+      return frontier;
+    }
+    if (s_.options.cull && classes(piece.cone, *b, 0) == 0) {
+      ++s_.stats.culled_shaft;
+      return frontier;
+    }
+    blocker_ = &*b;
+    index_.assign(b->planes.size(), -1);
+    piece_ = p;
+    occluder_ = o;
+    visible_.clear();
+    for (std::uint32_t leaf : frontier) insert(leaf);
+    return visible_;
+  }
+
+  // Bit 1: the cell may meet class +; bit 2: class -. Planes from k0 on.
+  int classes(const Cell& c, const Blocker<K, n>& b, std::size_t k0) const {
+    bool plus = true, minus = true;
+    for (std::size_t k = k0; k < b.planes.size() && (plus || minus); ++k) {
+      const Sides sd = sides_of<K, line_space_dim<n>>(b.planes[k], c.vertices());
+      plus = plus && sd.positive;
+      minus = minus && sd.negative;
+    }
+    return (plus ? 1 : 0) | (minus ? 2 : 0);
+  }
+
+  void insert(std::uint32_t leaf) {
+    if (!s_.options.skip_uncut) {
+      const auto [pos, neg] = split_leaf(leaf, 0);
+      chain(pos, 1, 1);
+      chain(neg, -1, 1);
+      return;
+    }
+    const int cls = classes(*s_.cells[leaf], *blocker_, 0);
+    if (cls == 0) {
+      visible_.push_back(leaf);
+    } else if (cls == 3) {
+      const auto [pos, neg] = split_leaf(leaf, 0);
+      chain(pos, 1, 1);
+      chain(neg, -1, 1);
+    } else {
+      chain(leaf, cls == 1 ? 1 : -1, 0);
+    }
+  }
+
+  // Keep the part of `leaf` on side `sign` of planes k0.. ; label it occluded.
+  void chain(std::uint32_t leaf, int sign, std::size_t k0) {
+    for (std::size_t k = k0; k < blocker_->planes.size(); ++k) {
+      if (s_.nodes[leaf].label == Label::Empty) return;
+      const Cell& c = *s_.cells[leaf];
+      if (s_.options.skip_uncut) {
+        if ((classes(c, *blocker_, k) & (sign > 0 ? 1 : 2)) == 0) return visible_.push_back(leaf);
+        const Sides sd = sides_of<K, line_space_dim<n>>(blocker_->planes[k], c.vertices());
+        if (!(sign > 0 ? sd.negative : sd.positive)) continue;
+      }
+      const auto [pos, neg] = split_leaf(leaf, k);
+      const std::uint32_t keep = sign > 0 ? pos : neg, other = sign > 0 ? neg : pos;
+      if (s_.nodes[other].label == Label::Visible) visible_.push_back(other);
+      leaf = keep;
+    }
+    if (s_.nodes[leaf].label != Label::Empty) s_.nodes[leaf].label = Label::Occluded;
+  }
+
+  // Make `leaf` an inner node on plane k; its children's cells are the parts
+  // (an empty leaf for a missing part).
+  std::pair<std::uint32_t, std::uint32_t> split_leaf(std::uint32_t leaf, std::size_t k) {
+    auto r = split(*s_.cells[leaf], blocker_->planes[k]);
+    s_.cells[leaf].reset();
+    const std::uint32_t pos = add_leaf(std::move(r.positive)), neg = add_leaf(std::move(r.negative));
+    BspNode& node = s_.nodes[leaf];
+    node.plane = plane_index(k);
+    node.pos = pos;
+    node.neg = neg;
+    return {pos, neg};
+  }
+
+  std::uint32_t add_leaf(std::optional<Cell> cell) {
+    const std::uint32_t id = static_cast<std::uint32_t>(s_.nodes.size());
+    BspNode node;
+    if (!cell || (s_.options.prune && misses_grassmannian<K, n>(*cell))) node.label = Label::Empty;
+    s_.nodes.push_back(node);
+    s_.cells.push_back(node.label == Label::Empty ? std::nullopt : std::move(cell));
+    return id;
+  }
+
+  std::int32_t plane_index(std::size_t k) {
+    if (index_[k] < 0) {
+      index_[k] = static_cast<std::int32_t>(s_.planes.size());
+      s_.planes.push_back(blocker_->planes[k]);
+      s_.sources.push_back({piece_, occluder_, blocker_->ids[k]});
+    }
+    return index_[k];
+  }
+
+  VisibilityStructure<K, n>& s_;
+  const Blocker<K, n>* blocker_ = nullptr;
+  std::vector<std::int32_t> index_;
+  std::uint32_t piece_ = 0, occluder_ = 0;
+  std::vector<std::uint32_t> visible_;
+};
+
+template <class K, std::size_t n>
+Face<n> named_face(const std::vector<Point<n>>& pts, const std::string& what) {
+  try {
+    return make_face<K, n>(pts);
+  } catch (const Error& e) {
+    throw Error(e.rule(), what + ": " + e.what());
+  }
+}
+
+}  // namespace detail
+
+template <class K, std::size_t n>
+VisibilityStructure<K, n> build_visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
+                                           const std::vector<std::vector<Point<n>>>& occluders,
+                                           BuildOptions options = {}) {
+  VisibilityStructure<K, n> s;
+  s.a_points = a;
+  s.b_points = b;
+  s.occluder_points = occluders;
+  s.options = options;
+  const Face<n> A = detail::named_face<K, n>(a, "face a"), B = detail::named_face<K, n>(b, "face b");
+  for (std::size_t i = 0; i < occluders.size(); ++i)
+    s.occluders.push_back(detail::named_face<K, n>(occluders[i], "occluder " + std::to_string(i)));
+  s.shaft = make_shaft<K, n>(A, B);
+  detail::BspBuilder<K, n>(s).build();
+  return s;
+}
+
+}  // namespace nvis

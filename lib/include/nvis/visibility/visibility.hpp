@@ -1,0 +1,105 @@
+#pragma once
+// visibility(A, B, occluders): none, partial or full in the measure sense of
+// PROTOCOL.md, exactly, with witnesses. A leaf counts only if it holds real
+// lines in a set of positive measure; that is proven by a witness line
+// strictly inside it (witness.hpp). A label is absent from the answer when
+// every leaf of that label is proven to hold no real line: by the quadric
+// test (grassmann.hpp), on the leaf or on the parts of a few bisections of
+// it. A leaf that neither test settles makes the query fail with
+// visibility.undecided rather than guess (docs/visibility.md).
+#include <cstddef>
+#include <optional>
+#include <string_view>
+
+#include "nvis/visibility/build.hpp"
+#include "nvis/visibility/cells.hpp"
+#include "nvis/visibility/witness.hpp"
+
+namespace nvis {
+
+enum class Visibility { None, Partial, Full };
+
+constexpr std::string_view to_string(Visibility v) {
+  switch (v) {
+    case Visibility::None: return "none";
+    case Visibility::Partial: return "partial";
+    case Visibility::Full: return "full";
+  }
+  return "?";
+}
+
+template <std::size_t n>
+struct VisibilityAnswer {
+  Visibility visibility = Visibility::Full;
+  std::optional<Segment<n>> visible, occluded;
+};
+
+namespace detail {
+
+enum class Reality { Witnessed, Unreal, Undecided };
+
+// Bisect by the hyperplane through the ridge of two facets, the first
+// such hyperplane that cuts the cell.
+template <class K, std::size_t n>
+std::optional<SplitResult<line_space_dim<n>, K>> bisect(const LineCone<K, n>& c) {
+  for (std::size_t j = 1; j < c.num_facets(); ++j) {
+    auto r = split(c, K::add(c.facet(0), K::negate(c.facet(j))));
+    if (r.positive && r.negative) return r;
+  }
+  return std::nullopt;
+}
+
+template <class K, std::size_t n>
+Reality reality(const LineCone<K, n>& c, const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece, int depth,
+                std::optional<Segment<n>>& witness) {
+  if ((witness = witness_line<K, n>(c, shaft, piece))) return Reality::Witnessed;
+  if (misses_grassmannian<K, n>(c)) return Reality::Unreal;
+  if (depth == 0) return Reality::Undecided;
+  auto r = bisect<K, n>(c);
+  if (!r) return Reality::Undecided;
+  const Reality p = reality<K, n>(*r->positive, shaft, piece, depth - 1, witness);
+  if (p == Reality::Witnessed) return p;
+  const Reality q = reality<K, n>(*r->negative, shaft, piece, depth - 1, witness);
+  if (q == Reality::Witnessed) return q;
+  return p == Reality::Unreal && q == Reality::Unreal ? Reality::Unreal : Reality::Undecided;
+}
+
+}  // namespace detail
+
+// Requires the leaf cells (kept by the builder, or rebuild_cells()).
+template <class K, std::size_t n>
+VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_depth = 3) {
+  std::optional<Segment<n>> found[2];
+  bool undecided[2] = {false, false};
+  // First pass: cheap witnesses only; second: proofs for the labels without.
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t p = 0; p < s.roots.size(); ++p)
+      for_each_leaf(s, p, [&](std::uint32_t id, const LineCone<K, n>& cell) {
+        const int l = s.nodes[id].label == Label::Visible ? 0 : 1;
+        if (found[l]) return;
+        const auto& piece = s.shaft.pieces[p];
+        if (pass == 0) {
+          found[l] = witness_line<K, n>(cell, s.shaft, piece);
+        } else if (detail::reality<K, n>(cell, s.shaft, piece, refine_depth, found[l]) == detail::Reality::Undecided) {
+          undecided[l] = true;
+        }
+      });
+  for (int l = 0; l < 2; ++l)
+    if (!found[l] && undecided[l])
+      throw Error("visibility.undecided",
+                  std::string("a ") + (l == 0 ? "visible" : "occluded") +
+                      " cell could be neither shown to hold real lines nor shown to hold none");
+  VisibilityAnswer<n> out;
+  out.visible = found[0];
+  out.occluded = found[1];
+  out.visibility = !out.occluded ? Visibility::Full : (!out.visible ? Visibility::None : Visibility::Partial);
+  return out;
+}
+
+template <class K, std::size_t n>
+VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
+                               const std::vector<std::vector<Point<n>>>& occluders) {
+  return visibility(build_visibility<K, n>(a, b, occluders));
+}
+
+}  // namespace nvis

@@ -1,0 +1,100 @@
+#pragma once
+// A witness line of a cell: two double points, one near A and one near B,
+// whose line lies strictly inside the cell, checked exactly. Strictly inside
+// a cell of a piece means strictly inside the piece's minimal polytope, so
+// the line is real, stabs the relative interiors of A and B (Theorem 4,
+// property 2) and, with it, an open set of real lines does: the cell holds
+// real lines in a set of positive measure.
+//
+// Candidates come without square roots. A bivector c of the cell (its
+// vertex centroid, and points between it and each vertex) meets H_A in
+// meet_point(c, alpha) and H_B in meet_point(c, beta) (line_maps.hpp); for a
+// real line c = a ^ b these are -alpha(b) a and beta(a) b, so with the
+// piece's side signs the pair is (a, b) again, and for c near the
+// Grassmannian the line through the two points stays near c. The points are
+// computed and rounded in doubles; only the exact test of the rounded line
+// decides, so rounding can never make a witness wrong.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "nvis/visibility/shaft.hpp"
+
+namespace nvis {
+
+template <std::size_t n>
+struct Segment {
+  Point<n> a, b;
+};
+
+namespace detail {
+
+template <std::size_t D>
+std::array<double, D> unit(std::array<double, D> v) {
+  double m = 0;
+  for (double x : v) m = std::fmax(m, std::fabs(x));
+  if (m > 0)
+    for (auto& x : v) x /= m;
+  return v;
+}
+
+// meet_point in doubles: x_j = sum_i w_i L_ij, L antisymmetric.
+template <std::size_t n>
+std::array<double, n + 1> meet_point_d(const std::array<double, line_space_dim<n>>& l, const std::array<double, n + 1>& w) {
+  std::array<double, n + 1> x{};
+  std::size_t k = 0;
+  for (std::size_t i = 0; i <= n; ++i)
+    for (std::size_t j = i + 1; j <= n; ++j, ++k) {
+      x[j] += w[i] * l[k];
+      x[i] -= w[j] * l[k];
+    }
+  return x;
+}
+
+template <std::size_t n>
+std::optional<Point<n>> affine(const std::array<double, n + 1>& x) {
+  if (!(x[n] != 0)) return std::nullopt;
+  Point<n> p;
+  for (std::size_t i = 0; i < n; ++i) p[i] = x[i] / x[n];
+  if (!is_finite<n>(p)) return std::nullopt;
+  return p;
+}
+
+template <class K, std::size_t n>
+std::vector<std::array<double, line_space_dim<n>>> witness_candidates(const LineCone<K, n>& cell) {
+  constexpr std::size_t D = line_space_dim<n>;
+  std::vector<std::array<double, D>> v;
+  std::array<double, D> c{};
+  for (const auto& x : cell.vertices()) {
+    v.push_back(unit<D>(K::approx(x)));
+    for (std::size_t i = 0; i < D; ++i) c[i] += v.back()[i] / static_cast<double>(cell.num_vertices());
+  }
+  std::vector<std::array<double, D>> out{c};
+  for (double t : {0.5, 0.25, 0.75, 0.9})
+    for (const auto& x : v) {
+      std::array<double, D> y;
+      for (std::size_t i = 0; i < D; ++i) y[i] = (1 - t) * c[i] + t * x[i];
+      out.push_back(y);
+    }
+  return out;
+}
+
+}  // namespace detail
+
+template <class K, std::size_t n>
+std::optional<Segment<n>> witness_line(const LineCone<K, n>& cell, const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece) {
+  auto ha = K::approx(shaft.ha), hb = K::approx(shaft.hb);
+  for (auto& x : ha) x *= -piece.sigma_a;
+  for (auto& x : hb) x *= piece.sigma_b;
+  for (const auto& c : detail::witness_candidates<K, n>(cell)) {
+    const auto a = detail::affine<n>(detail::meet_point_d<n>(c, ha));
+    const auto b = detail::affine<n>(detail::meet_point_d<n>(c, hb));
+    if (!a || !b || *a == *b) continue;
+    if (cell.contains_strictly(line_vec<K, n>(homogeneous<n>(*a), homogeneous<n>(*b)))) return Segment<n>{*a, *b};
+  }
+  return std::nullopt;
+}
+
+}  // namespace nvis
