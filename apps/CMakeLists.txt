@@ -10,7 +10,7 @@ set_target_properties(nvis_cli PROPERTIES OUTPUT_NAME nvis RUNTIME_OUTPUT_DIRECT
 target_compile_definitions(nvis_cli PRIVATE NVIS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(nvis_cli PRIVATE CLI11::CLI11)
 nvis_warnings(nvis_cli)
-install(TARGETS nvis_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS nvis_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT nvis_cli)
 
 file(GLOB NVIS_APP_SUBDIRS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(f IN LISTS NVIS_APP_SUBDIRS)
