@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "nvis/algebra/blades.hpp"
+#include "nvis/kernels/exact.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
 
 namespace nvis {
@@ -102,6 +103,18 @@ HVec<K, n> point_vec(const Point<n>& p) {
     for (std::size_t i = 0; i <= n; ++i) v[i] = T(h[i]);
     return v;
   });
+}
+
+// The nearest doubles of a kernel vector (after a common power-of-two
+// scaling). With `canonical`, a certified kernel rounds its exact value, so
+// Filtered and Exact print the same doubles (the protocol's exact ==
+// filtered); otherwise Filtered may round its interval, which is faster.
+template <class K, std::size_t D>
+std::array<double, D> rounded(const typename K::template Vec<D>& v, bool canonical) {
+  if constexpr (K::certified) {
+    if (canonical) return Exact::approx<D>(K::exact(v));
+  }
+  return K::approx(v);
 }
 
 template <class K, std::size_t D>

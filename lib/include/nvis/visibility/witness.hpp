@@ -20,6 +20,7 @@
 #include <optional>
 #include <vector>
 
+#include "nvis/visibility/line_maps.hpp"
 #include "nvis/visibility/shaft.hpp"
 
 namespace nvis {
@@ -68,7 +69,7 @@ std::vector<std::array<double, line_space_dim<n>>> witness_candidates(const Line
   std::vector<std::array<double, D>> v;
   std::array<double, D> c{};
   for (const auto& x : cell.vertices()) {
-    v.push_back(unit<D>(K::approx(x)));
+    v.push_back(unit<D>(rounded<K, D>(x, true)));
     for (std::size_t i = 0; i < D; ++i) c[i] += v.back()[i] / static_cast<double>(cell.num_vertices());
   }
   std::vector<std::array<double, D>> out{c};
@@ -85,7 +86,7 @@ std::vector<std::array<double, line_space_dim<n>>> witness_candidates(const Line
 
 template <class K, std::size_t n>
 std::optional<Segment<n>> witness_line(const LineCone<K, n>& cell, const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece) {
-  auto ha = K::approx(shaft.ha), hb = K::approx(shaft.hb);
+  auto ha = rounded<K, n + 1>(shaft.ha, true), hb = rounded<K, n + 1>(shaft.hb, true);
   for (auto& x : ha) x *= -piece.sigma_a;
   for (auto& x : hb) x *= piece.sigma_b;
   for (const auto& c : detail::witness_candidates<K, n>(cell)) {

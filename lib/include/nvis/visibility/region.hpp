@@ -1,0 +1,202 @@
+#pragma once
+// visible_region(structure, p): the part of A seen from a point p of B,
+// exactly, as convex (n-1)-polytopes on A, and its (n-1)-volume. The lines
+// from A to p are x ^ p, x in A; a node's hyperplane h restricted to them is
+// the covector u . x = h . (x ^ p) of the n-space (through_point), and in a
+// chart of H_A (the coordinates of R^(n+1) but one, x_m, which is fixed by
+// alpha(x) = 0) it is a hyperplane of the chart. So the query descends each
+// piece's tree with a convex polytope of the chart, starting from the
+// piece's part of A, splitting it only at nodes whose hyperplane cuts it:
+// the work is proportional to the nodes visited. A node whose hyperplane
+// holds every line of the region (an occluder's flat through p) is decided
+// as for a point p' of B moved towards B's centroid c, where h . (x ^ p')
+// has the sign of h . (x ^ c).
+//
+// RegionQuery precomputes the chart and the root regions once; query() is
+// const and allocates only its own data, so one RegionQuery serves many
+// threads.
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "nvis/polytope/split.hpp"
+#include "nvis/visibility/bsp.hpp"
+#include "nvis/visibility/line_maps.hpp"
+#include "nvis/visibility/volume.hpp"
+
+namespace nvis {
+
+template <std::size_t n>
+struct VisibleRegion {
+  std::vector<std::vector<Point<n>>> regions;  // convex pieces, vertices rounded to doubles
+  double volume = 0;                           // (n-1)-volume, in A's chart
+  double fraction = 0;                         // volume / volume of A
+};
+
+template <class K, std::size_t n>
+class RegionQuery {
+ public:
+  using ChartVec = typename K::template Vec<n>;
+  using Region = Cone<n, K>;
+
+  // `canonical`: round output vertices from exact values (rounded()), so
+  // that every certified kernel prints the same doubles.
+  explicit RegionQuery(const VisibilityStructure<K, n>& s, bool canonical = false) : s_(s), canonical_(canonical) {
+    const auto a = rounded<K, n + 1>(s.shaft.ha, true);
+    for (std::size_t k = 1; k < n; ++k)
+      if (std::fabs(a[k]) > std::fabs(a[drop_])) drop_ = k;
+    sign_ = to_int(sign_of_coordinate<K, n + 1>(s.shaft.ha, drop_));
+    for (std::size_t k = 0; k <= n; ++k) alpha_[k] = a[k];
+    for (const auto& piece : s.shaft.pieces) roots_.push_back(chart_hull(piece.a));
+    a_volume_ = volume(chart_hull(vertex_vecs<K, n>(s.shaft.A)));
+    for (const auto& v : vertex_vecs<K, n>(s.shaft.B)) centroid_ = centroid_ ? K::add(*centroid_, v) : v;
+  }
+
+  VisibleRegion<n> query(const Point<n>& p) const {
+    check_on_b(p);
+    const HVec<K, n> P = point_vec<K, n>(p);
+    const Sign ap = K::sign_dot(s_.shaft.ha, P);
+    VisibleRegion<n> out;
+    std::vector<Region> seen;
+    for (std::size_t k = 0; k < s_.roots.size(); ++k) {
+      const auto& piece = s_.shaft.pieces[k];
+      // p lies in this piece's part of B (on H_A: the pieces with sigma_a = 1).
+      if (ap == Sign::Zero ? piece.sigma_a < 0 : to_int(ap) != piece.sigma_a) continue;
+      std::optional<Region> r = roots_[k];
+      if (s_.shaft.cones_in_pair[piece.pair] > 1) r = clip_to_cone(*r, piece.cone, P);
+      if (r) descend(s_.roots[k], *r, P, seen);
+    }
+    for (const auto& r : seen) {
+      out.regions.push_back(lift(r));
+      out.volume += volume(r);
+    }
+    out.fraction = a_volume_ > 0 ? out.volume / a_volume_ : 0;
+    return out;
+  }
+
+ private:
+  void check_on_b(const Point<n>& p) const {
+    if (!is_finite<n>(p)) throw Error("point.finite", "the point has a NaN or infinite coordinate");
+    const Face<n>& B = s_.shaft.B;
+    bool inside = in_hyperplane<K, n>(B, homogeneous<n>(p));
+    for (const auto& f : B.boundary) {
+      const Sign t = detail::in_plane_side<K, n>(f.points, homogeneous<n>(p), B.off_plane);
+      inside = inside && (t == Sign::Zero || to_int(t) == f.orientation);
+    }
+    if (!inside) throw Error("point.not_on_face", "the point is not on face B, whose lines to A the structure holds");
+  }
+
+  // A covector or point of R^(n+1) in the chart (coordinate drop_ removed);
+  // a covector u becomes sign (alpha_m u_k - u_m alpha_k), its restriction.
+  ChartVec chart_point(const HVec<K, n>& x) const {
+    return K::template apply<n>(
+        [m = drop_](auto, const auto& v) {
+          using T = std::decay_t<decltype(v[0])>;
+          std::array<T, n> t;
+          for (std::size_t k = 0, j = 0; k <= n; ++k)
+            if (k != m) t[j++] = T(v[k]);
+          return t;
+        },
+        x);
+  }
+
+  ChartVec chart_covector(const HVec<K, n>& u) const {
+    return K::template apply<n>(
+        [m = drop_, s = sign_](auto, const auto& w, const auto& a) {
+          using T = std::decay_t<decltype(w[0])>;
+          std::array<T, n> t;
+          for (std::size_t k = 0, j = 0; k <= n; ++k)
+            if (k != m) t[j++] = s > 0 ? T(a[m] * w[k] - w[m] * a[k]) : T(w[m] * a[k] - a[m] * w[k]);
+          return t;
+        },
+        u, s_.shaft.ha);
+  }
+
+  Region chart_hull(const std::vector<HVec<K, n>>& pts) const {
+    std::vector<ChartVec> t;
+    for (const auto& x : pts) t.push_back(chart_point(x));
+    return Region::hull(t);
+  }
+
+  ChartVec restricted(std::size_t plane, const HVec<K, n>& P) const {
+    return chart_covector(through_point<K, n>(s_.planes[plane], P));
+  }
+
+  std::optional<Region> clip_to_cone(Region r, const LineCone<K, n>& cone, const HVec<K, n>& P) const {
+    for (const auto& f : cone.facets()) {
+      auto parts = split(r, chart_covector(through_point<K, n>(f, P)));
+      if (!parts.positive) return std::nullopt;
+      r = std::move(*parts.positive);
+    }
+    return r;
+  }
+
+  void descend(std::uint32_t id, const Region& r, const HVec<K, n>& P, std::vector<Region>& seen) const {
+    const BspNode& node = s_.nodes[id];
+    if (node.leaf()) {
+      if (node.label == Label::Visible) seen.push_back(r);
+      return;
+    }
+    const auto plane = static_cast<std::size_t>(node.plane);
+    ChartVec u = restricted(plane, P);
+    Sides sd = sides_of<K, n>(u, r.vertices());
+    if (!sd.positive && !sd.negative) {
+      u = restricted(plane, *centroid_);
+      sd = sides_of<K, n>(u, r.vertices());
+    }
+    if (!sd.negative) return descend(node.pos, r, P, seen);
+    if (!sd.positive) return descend(node.neg, r, P, seen);
+    auto parts = split(r, u);
+    descend(node.pos, *parts.positive, P, seen);
+    descend(node.neg, *parts.negative, P, seen);
+  }
+
+  std::array<double, n + 1> full(const ChartVec& t) const {
+    const auto c = rounded<K, n>(t, canonical_);
+    std::array<double, n + 1> x{};
+    double dot = 0;
+    for (std::size_t k = 0, j = 0; k <= n; ++k)
+      if (k != drop_) dot += alpha_[k] * (x[k] = c[j++]);
+    x[drop_] = -dot / alpha_[drop_];
+    return x;
+  }
+
+  std::vector<Point<n>> lift(const Region& r) const {
+    std::vector<Point<n>> out;
+    for (const auto& v : r.vertices()) {
+      const auto x = full(v);
+      Point<n> q;
+      for (std::size_t i = 0; i < n; ++i) q[i] = x[i] / x[n];
+      out.push_back(q);
+    }
+    return out;
+  }
+
+  double volume(const Region& r) const {
+    std::vector<std::array<double, n - 1>> y;
+    for (const auto& v : r.vertices()) {
+      const auto c = rounded<K, n>(v, canonical_);
+      std::array<double, n - 1> q;
+      for (std::size_t i = 0; i + 1 < n; ++i) q[i] = c[i] / c[n - 1];
+      y.push_back(q);
+    }
+    return polytope_volume<n, K>(r, y);
+  }
+
+  const VisibilityStructure<K, n>& s_;
+  bool canonical_ = false;
+  std::size_t drop_ = 0;
+  int sign_ = 1;
+  std::array<double, n + 1> alpha_{};
+  std::vector<Region> roots_;
+  double a_volume_ = 0;
+  std::optional<HVec<K, n>> centroid_;
+};
+
+template <class K, std::size_t n>
+VisibleRegion<n> visible_region(const VisibilityStructure<K, n>& s, const Point<n>& p, bool canonical = false) {
+  return RegionQuery<K, n>(s, canonical).query(p);
+}
+
+}  // namespace nvis

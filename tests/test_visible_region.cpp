@@ -1,0 +1,135 @@
+// visible_region (issue 5, section 2): the part of A seen from a point p of
+// B. Its fraction must agree with a Monte-Carlo estimate from exact
+// point-to-point segment tests within sampling error, in n = 2..5; Filtered
+// and Exact print the same answer.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "nvis/kernels/kernels.hpp"
+#include "nvis/visibility/build.hpp"
+#include "nvis/visibility/region.hpp"
+#include "test_visibility_scenes.hpp"
+
+using namespace nvis;
+using vis_test::Pts;
+
+namespace {
+
+// A uniform point of the convex hull of a box (all corners) or a simplex
+// (n points) lying in x_(n-1) = const.
+template <std::size_t n>
+Point<n> uniform_in(const Pts<n>& f, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  Point<n> p{};
+  if (f.size() == (std::size_t{1} << (n - 1)) && n <= 3) {
+    p = f.front();
+    for (std::size_t i = 0; i + 1 < n; ++i) p[i] = f.front()[i] + u(rng) * (f.back()[i] - f.front()[i]);
+    return p;
+  }
+  std::vector<double> w(f.size());
+  double t = 0;
+  for (auto& x : w) t += (x = -std::log(1 - u(rng)));  // Dirichlet(1, ..., 1)
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (std::size_t k = 0; k < n; ++k) p[k] += f[i][k] * (w[i] / t);
+  p[n - 1] = f.front()[n - 1];  // the faces lie in x_(n-1) = const; keep p exactly there
+  return p;
+}
+
+template <class K, std::size_t n>
+void fractions_match_sampling(const Pts<n>& a, const Pts<n>& b, const std::vector<Pts<n>>& occ, std::size_t points,
+                              std::size_t samples, std::uint64_t seed) {
+  const auto s = build_visibility<K, n>(a, b, occ);
+  const RegionQuery<K, n> q(s);
+  std::mt19937_64 rng(seed);
+  double spread = 0;
+  for (std::size_t i = 0; i < points; ++i) {
+    const Point<n> p = uniform_in<n>(b, rng);
+    const auto r = q.query(p);
+    std::size_t seen = 0, counted = 0;
+    for (std::size_t j = 0; j < samples; ++j) {
+      const int v = vis_test::judge<Exact, n>(uniform_in<n>(a, rng), p, s.occluders);
+      if (v < 0) continue;
+      ++counted;
+      seen += v == 0;
+    }
+    const double est = static_cast<double>(seen) / static_cast<double>(counted);
+    const double sigma = std::sqrt(std::max(r.fraction * (1 - r.fraction), 1e-4) / static_cast<double>(counted));
+    INFO("n = " << n << ", point " << i << ": exact " << r.fraction << ", sampled " << est);
+    CHECK(std::fabs(r.fraction - est) <= 5 * sigma + 1.0 / static_cast<double>(counted));
+    CHECK(r.fraction >= 0);
+    CHECK(r.fraction <= 1 + 1e-12);
+    CHECK(r.regions.empty() == (r.fraction == 0));
+    spread += std::fabs(r.fraction - 0.5);
+  }
+  CHECK(spread < 0.5 * static_cast<double>(points));  // not all trivially 0 or 1
+}
+
+}  // namespace
+
+TEST_CASE("no occluder: all of A is seen") {
+  const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0, 1, 1);
+  const auto s = build_visibility<Filtered, 3>(A, B, {});
+  const auto r = visible_region(s, Point<3>{0.3, 0.7, 1});
+  CHECK(r.fraction == Approx(1).epsilon(1e-12));
+  CHECK(r.volume == Approx(1).epsilon(1e-12));
+  REQUIRE(r.regions.size() == 1);
+  CHECK(r.regions[0].size() == 4);
+}
+
+TEST_CASE("a half-plane occluder hides an exactly known part") {
+  // Occluder x >= 0.5 at height 0.5; from p = (0.2, 0.5, 1) the segment to
+  // x in A crosses height 0.5 at (x + p)/2, hidden iff x_0 >= 0.8.
+  const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0, 1, 1);
+  const Pts<3> O = {{0.5, -3, 0.5}, {3, -3, 0.5}, {3, 3, 0.5}, {0.5, 3, 0.5}};
+  const auto s = build_visibility<Exact, 3>(A, B, {O});
+  const auto r = visible_region(s, Point<3>{0.2, 0.5, 1});
+  CHECK(r.fraction == Approx(0.8).epsilon(1e-12));
+  const auto f = build_visibility<Filtered, 3>(A, B, {O});
+  CHECK(visible_region(f, Point<3>{0.2, 0.5, 1}).fraction == Approx(0.8).epsilon(1e-12));
+}
+
+TEST_CASE("points off B are an error") {
+  const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0, 1, 1);
+  const auto s = build_visibility<Filtered, 3>(A, B, {});
+  try {
+    visible_region(s, Point<3>{0.5, 0.5, 0.9});
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.rule() == "point.not_on_face");
+  }
+  CHECK_THROWS_AS(visible_region(s, Point<3>{2, 0.5, 1}), Error);
+}
+
+TEST_CASE("fractions agree with Monte-Carlo estimates, n = 2..5") {
+  const std::size_t samples = vis_test::env_samples(400);
+  fractions_match_sampling<Filtered, 2>(vis_test::slab_face<2>(0, 1, 0), vis_test::slab_face<2>(0, 1, 1),
+                                        {vis_test::slab_face<2>(0.3, 0.5, 0.5), vis_test::slab_face<2>(0.45, 0.9, 0.7)},
+                                        6, samples, 11);
+  fractions_match_sampling<Filtered, 3>(
+      vis_test::slab_face<3>(0, 1, 0), vis_test::slab_face<3>(0, 1, 1),
+      {vis_test::slab_face<3>(0.2, 0.6, 0.4), vis_test::slab_face<3>(0.5, 0.9, 0.6),
+       {{0.5, -1, 0.2}, {0.5, 2, 0.2}, {0.5, 2, 0.8}, {0.5, -1, 0.8}}},
+      6, samples, 12);
+  fractions_match_sampling<Exact, 3>(vis_test::slab_face<3>(0, 1, 0), vis_test::slab_face<3>(0, 1, 1),
+                                     {vis_test::slab_face<3>(0.2, 0.6, 0.4)}, 3, samples, 13);
+  fractions_match_sampling<Filtered, 4>(vis_test::slab_face<4>(0, 1, 0), vis_test::slab_face<4>(0, 1, 1),
+                                        {vis_test::slab_face<4>(0.2, 0.8, 0.5)}, 4, samples, 14);
+  fractions_match_sampling<Filtered, 5>(vis_test::slab_face<5>(0, 1, 0), vis_test::slab_face<5>(0, 1, 1),
+                                        {vis_test::slab_face<5>(0.0, 0.8, 0.5)}, 3, samples, 15);
+}
+
+TEST_CASE("Filtered and Exact give identical regions with canonical rounding") {
+  const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0.25, 1.5, 1);
+  const std::vector<Pts<3>> occ = {vis_test::slab_face<3>(0.2, 0.6, 0.4), vis_test::slab_face<3>(0.5, 0.9, 0.6)};
+  const auto f = build_visibility<Filtered, 3>(A, B, occ);
+  const auto e = build_visibility<Exact, 3>(A, B, occ);
+  std::mt19937_64 rng(5);
+  for (int i = 0; i < 10; ++i) {
+    const Point<3> p = uniform_in<3>(B, rng);
+    const auto rf = visible_region(f, p, true), re = visible_region(e, p, true);
+    CHECK(rf.fraction == re.fraction);
+    CHECK(rf.regions == re.regions);
+  }
+}
