@@ -92,10 +92,10 @@ void report_signs(InputClass c) {
   for (std::size_t i = 0; i < de.size(); ++i)
     stab_wrong += stabs<Double, n>(de[i].p, de[i].q, de[i].face) != stabs<Exact, n>(ex[i].p, ex[i].q, ex[i].face);
   std::printf("n=%zu %-10s side wrong: double %4zu  mpfr106 %4zu  mpfr212 %4zu   stabs wrong: double %4zu   "
-              "filtered stages: static %4llu interval %4llu exact %4llu   (of %zu)\n",
+              "filtered stages: static %4llu modular %4llu interval %4llu exact %4llu   (of %zu)\n",
               n, std::string(to_string(c)).c_str(), side_disagreements<Double, n>(c),
               side_disagreements<Mpfr<106>, n>(c), side_disagreements<Mpfr<212>, n>(c), stab_wrong, f.static_hits,
-              f.interval_hits, f.exact_calls, num_cases);
+              f.modular_hits, f.interval_hits, f.exact_calls, num_cases);
 }
 
 template <class K, std::size_t n>

@@ -31,7 +31,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
       const bool single = r.run_type == Run::RT_Iteration;
       const std::string name = r.run_name.str();
-      if (median || (single && !times_.count(name))) times_[name] = r.GetAdjustedRealTime();
+      if (median || (single && !times_.count(name))) times_[name] = r.GetAdjustedCPUTime();
     }
     ConsoleReporter::ReportRuns(runs);
   }
@@ -44,7 +44,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
  private:
   std::vector<std::string> columns_;
   std::string baseline_, focus_, anchor_, csv_path_;
-  std::map<std::string, double> times_;  // ns per call
+  std::map<std::string, double> times_;  // CPU ns per call: the machine is shared, and wall time counts the others
 
   std::vector<std::string> groups() const {
     std::vector<std::string> out;
@@ -62,7 +62,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
   void print_table() const {
     std::FILE* out = stdout;
-    std::fprintf(out, "\nns per call (median), and in brackets the ratio to %s in this run\n%-26s", baseline_.c_str(), "group");
+    std::fprintf(out, "\nCPU ns per call (median), and in brackets the ratio to %s in this run\n%-26s", baseline_.c_str(), "group");
     for (const auto& c : columns_) std::fprintf(out, " %18s", c.c_str());
     std::fprintf(out, " %18s\n", (focus_ + "/" + anchor_).c_str());
     std::ofstream csv;

@@ -1,12 +1,15 @@
 #pragma once
 // The Filtered kernel: certified signs at close to floating-point speed.
 //
-// Predicates on input doubles go through three stages (CGAL's and geogram's
+// Predicates on input doubles go through these stages (CGAL's and geogram's
 // layering): a semi-static filter (PermDouble: the value and an a-priori
-// error bound from the expression's permanent), then interval arithmetic
-// (CGAL::Interval_nt under one rounding-mode guard), and only when the
-// interval contains zero, the exact evaluation of the Exact kernel. Its
-// answers are therefore always Exact's.
+// error bound from the expression's permanent); when it fails on inputs it
+// could bound, a modular zero test (modular.hpp), which settles exactly
+// degenerate inputs at a fraction of an exact evaluation's cost; then
+// interval arithmetic (CGAL::Interval_nt under one rounding-mode guard), and
+// only when the interval contains zero, the exact evaluation of the Exact
+// kernel. Each stage answers only when its answer is certain, so the answers
+// are always Exact's.
 //
 // Vectors of the line space (lines, hyperplanes, constructed vertices) carry
 // an interval approximation and a lazily computed exact value (lazy_exact.hpp);
@@ -21,6 +24,7 @@
 #include "nvis/kernels/exact.hpp"
 #include "nvis/kernels/interval.hpp"
 #include "nvis/kernels/lazy_exact.hpp"
+#include "nvis/kernels/modular.hpp"
 #include "nvis/kernels/number_tag.hpp"
 #include "nvis/kernels/perm_double.hpp"
 #include "nvis/kernels/sign.hpp"
@@ -37,7 +41,7 @@ struct FilteredVec {
 
 // How many signs each stage decided; for benchmarks and the fuzz reports.
 struct FilterStats {
-  unsigned long long static_hits = 0, interval_hits = 0, exact_calls = 0;
+  unsigned long long static_hits = 0, interval_hits = 0, exact_calls = 0, modular_hits = 0;
 };
 
 inline FilterStats& filter_stats() {
@@ -63,6 +67,10 @@ struct Filtered {
       }
       if (r.v == 0 && r.p == 0) {  // every monomial is exactly zero
         ++filter_stats().static_hits;
+        return Sign::Zero;
+      }
+      if (std::isfinite(r.p) && modular_zero(f, std::ilogb(r.p) + 2)) {
+        ++filter_stats().modular_hits;
         return Sign::Zero;
       }
     }

@@ -10,6 +10,8 @@
 // next stage: inside that range a polynomial of degree <= 8 has no monomial
 // that underflows or overflows, so the bound is rigorous (docs/kernels.md).
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 
@@ -47,12 +49,23 @@ struct PermDouble {
 
   // The certified bound on |fl(f) - f|, inflated to cover the rounding of
   // p itself (p was computed with the same d roundings, so the exact
-  // permanent is at most p / (1 - gamma_d)).
-  double error_bound() const {
+  // permanent is at most p / (1 - gamma_d)). The factors for small depths
+  // are tabulated (the same expression, evaluated once in round-to-nearest)
+  // because the two divisions cost more than the rest of a 4x4 filter.
+  static constexpr double bound_factor(int d) {
     constexpr double u = std::numeric_limits<double>::epsilon() / 2;
     const double du = d * u;
     const double gamma = du / (1 - du);
-    return gamma * p / (1 - gamma) * (1 + 4 * u);
+    return gamma / (1 - gamma) * (1 + 4 * u);
+  }
+
+  double error_bound() const {
+    static constexpr auto table = [] {
+      std::array<double, 64> t{};
+      for (int i = 0; i < 64; ++i) t[static_cast<std::size_t>(i)] = bound_factor(i);
+      return t;
+    }();
+    return (d < 64 ? table[static_cast<std::size_t>(d)] : bound_factor(d)) * p;
   }
 };
 

@@ -4,6 +4,7 @@
 // K, whose predicates decide which points are vertices and which (n-2)-flats
 // bound it; the flats are oriented as in the proof of Theorem 3, so that a
 // line stabs the face iff all its signs against them are >= 0 or all <= 0.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <string>
@@ -62,7 +63,11 @@ void grow_basis(const std::vector<Point<n>>& pts, std::array<HPoint<n>, n>& basi
       std::array<HPoint<n>, k> trial;
       for (std::size_t i = 0; i + 1 < k; ++i) trial[i] = basis[i];
       trial[k - 1] = homogeneous<n>(p);
-      if (independent<K, n, k>(trial)) {
+      // A point already in the basis is dependent on it; a floating kernel
+      // could take the rounding noise of that wedge for independence.
+      bool repeated = false;
+      for (std::size_t i = 0; i + 1 < k; ++i) repeated = repeated || trial[i] == trial[k - 1];
+      if (!repeated && independent<K, n, k>(trial)) {
         basis[k - 1] = trial[k - 1];
         rank = k;
         break;
@@ -120,7 +125,11 @@ Face<n> make_face(const std::vector<Point<n>>& input) {
   for (std::size_t i = 0; i < n; ++i) rows[i] = face.span[i];
   for (std::size_t i = 0; i < pts.size(); ++i) {
     rows[n] = homogeneous<n>(pts[i]);
-    if (orientation<K, n + 1>(rows) != Sign::Zero)
+    // A span point lies in its own hyperplane; a floating kernel need not
+    // see the exact zero of a determinant with a repeated row.
+    bool in_span = false;
+    for (std::size_t j = 0; j < n; ++j) in_span = in_span || rows[j] == rows[n];
+    if (!in_span && orientation<K, n + 1>(rows) != Sign::Zero)
       throw Error("face.not_planar", "point " + std::to_string(i) + " of the face is not in the hyperplane of the others");
   }
   for (std::size_t k = 0; k <= n; ++k) {
@@ -139,7 +148,8 @@ Face<n> make_face(const std::vector<Point<n>>& input) {
     std::vector<bool> tight(pts.size());
     Sign side = Sign::Zero;
     for (std::size_t j = 0; j < pts.size(); ++j) {
-      const Sign t = detail::in_plane_side<K, n>(r, homogeneous<n>(pts[j]), face.off_plane);
+      const bool member = std::find(s.begin(), s.end(), j) != s.end();  // on the flat by definition
+      const Sign t = member ? Sign::Zero : detail::in_plane_side<K, n>(r, homogeneous<n>(pts[j]), face.off_plane);
       if (t == Sign::Zero) {
         tight[j] = true;
       } else if (side == Sign::Zero) {

@@ -3,8 +3,15 @@
 // vectors of R^N, computed as the exterior product h1 ^ h2 ^ ... ^ hN on the
 // pseudoscalar (Property 2). `side` of a line PQ against an (n-2)-flat
 // R1..R(n-1) is orientation(P, Q, R1, ..., R(n-1)), the protocol's `side`.
+//
+// Speed (docs/kernels.md): when every row is an affine point (last
+// coordinate 1), the determinant equals (-1)^(N-1) det(r_i - r_0), one
+// dimension less (75 instead of 186 products for N = 6); and the exterior
+// products are unrolled at compile time, each output blade's first term
+// assigned rather than added to a zero, which matters for exact number types.
 #include <array>
 #include <cstddef>
+#include <utility>
 
 #include "nvis/algebra/products.hpp"
 #include "nvis/geometry/point.hpp"
@@ -14,13 +21,64 @@ namespace nvis {
 
 namespace detail {
 
-template <class T, std::size_t N, std::size_t G>
-KVector<N, N, T> wedge_rows(const KVector<N, G, T>& acc, const std::array<std::array<double, N>, N>& rows) {
-  if constexpr (G == N) {
-    return acc;
+// The terms of (G-vector) ^ (1-vector) in R^M, grouped by output blade.
+template <std::size_t M, std::size_t G>
+constexpr auto row_wedge_terms() {
+  auto t = wedge_table<M, G, 1>();
+  for (std::size_t i = 1; i < t.size(); ++i)
+    for (std::size_t j = i; j > 0 && t[j - 1].k > t[j].k; --j) std::swap(t[j - 1], t[j]);
+  return t;
+}
+
+template <std::size_t M, std::size_t G>
+inline constexpr auto row_wedge = row_wedge_terms<M, G>();
+
+template <std::size_t M, std::size_t G, std::size_t I, class T>
+void row_wedge_term(std::array<T, binomial(M, G + 1)>& r, const std::array<T, binomial(M, G)>& a,
+                    const std::array<T, M>& row) {
+  constexpr auto e = row_wedge<M, G>[I];
+  if constexpr (I == 0 || row_wedge<M, G>[I == 0 ? 0 : I - 1].k != e.k) {
+    if constexpr (e.s > 0)
+      r[e.k] = a[e.i] * row[e.j];
+    else
+      r[e.k] = -(a[e.i] * row[e.j]);
   } else {
-    return wedge_rows<T, N, G + 1>(wedge(acc, to_vector<T>(rows[G])), rows);
+    if constexpr (e.s > 0)
+      r[e.k] += a[e.i] * row[e.j];
+    else
+      r[e.k] -= a[e.i] * row[e.j];
   }
+}
+
+template <std::size_t M, std::size_t G, class T, std::size_t... I>
+std::array<T, binomial(M, G + 1)> wedge_row(const std::array<T, binomial(M, G)>& a, const std::array<T, M>& row,
+                                            std::index_sequence<I...>) {
+  std::array<T, binomial(M, G + 1)> r;
+  (row_wedge_term<M, G, I>(r, a, row), ...);
+  return r;
+}
+
+// The coordinates of r_0 ^ ... ^ r_(G-1) wedged with the remaining rows.
+template <std::size_t M, std::size_t G, class T>
+T wedge_rest(const std::array<T, binomial(M, G)>& acc, const std::array<std::array<T, M>, M>& rows) {
+  if constexpr (G == M) {
+    return acc[0];
+  } else {
+    constexpr std::size_t terms = row_wedge<M, G>.size();
+    return wedge_rest<M, G + 1, T>(wedge_row<M, G>(acc, rows[G], std::make_index_sequence<terms>{}), rows);
+  }
+}
+
+template <class T, std::size_t M>
+T unrolled_determinant(const std::array<std::array<T, M>, M>& rows) {
+  return wedge_rest<M, 1, T>(rows[0], rows);
+}
+
+template <std::size_t N>
+bool all_affine(const std::array<std::array<double, N>, N>& rows) {
+  for (const auto& r : rows)
+    if (r[N - 1] != 1.0) return false;
+  return true;
 }
 
 }  // namespace detail
@@ -28,7 +86,19 @@ KVector<N, N, T> wedge_rows(const KVector<N, G, T>& acc, const std::array<std::a
 // The determinant of the rows, in the number type T.
 template <class T, std::size_t N>
 T determinant(const std::array<std::array<double, N>, N>& rows) {
-  return pseudoscalar_coordinate(detail::wedge_rows<T, N, 1>(to_vector<T>(rows[0]), rows));
+  if constexpr (N >= 2) {
+    if (detail::all_affine<N>(rows)) {
+      std::array<std::array<T, N - 1>, N - 1> d;
+      for (std::size_t i = 0; i + 1 < N; ++i)
+        for (std::size_t j = 0; j + 1 < N; ++j) d[i][j] = T(rows[i + 1][j]) - T(rows[0][j]);
+      const T det = detail::unrolled_determinant<T, N - 1>(d);
+      return (N - 1) % 2 == 0 ? det : T(-det);
+    }
+  }
+  std::array<std::array<T, N>, N> t;
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = 0; j < N; ++j) t[i][j] = T(rows[i][j]);
+  return detail::unrolled_determinant<T, N>(t);
 }
 
 template <class K, std::size_t N>
