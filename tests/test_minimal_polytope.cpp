@@ -184,3 +184,58 @@ TEST_CASE("issue's f-vector of two standard 4-simplices", "[slow]") {
   CHECK(simplex_f_vector<Filtered, 5>() == std::vector<std::size_t>{25, 280, 1870, 8340, 26304, 60490, 102860,
                                                                    129480, 119280, 78309, 34920, 9720, 1440, 80});
 }
+
+namespace {
+
+// Faces overlapping on H_A ^ H_B: the cone of the a_i ^ b_j contains lines of
+// that flat with both orientations; the polytope is returned as k + 1 pointed
+// parts, k the dimension of the cone's lineality space.
+template <std::size_t n>
+void check_overlap(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b, Configuration config,
+                   std::size_t pairs, std::size_t parts_per_pair) {
+  const auto A = make_face<Exact, n>(a), B = make_face<Exact, n>(b);
+  const auto mp = minimal_polytope<Exact, n>(A, B);
+  REQUIRE(mp.configuration == config);
+  REQUIRE(mp.pairs.size() == pairs);
+  for (const auto& p : mp.pairs) CHECK(p.size() == parts_per_pair);
+  const auto cones = mp.polytopes();
+  for (const auto& c : cones) CHECK(validate(c, n <= 3).ok());
+  std::mt19937_64 rng(7);
+  for (int k = 0; k < 10; ++k) {
+    check_property1<n>(rng, A, B, cones);
+    check_property2<n>(rng, A, B, cones);
+  }
+  check_same<n>(mp, minimal_polytope<Filtered, n>(A, B));
+}
+
+}  // namespace
+
+TEST_CASE("two triangles sharing an edge: two pointed parts") {
+  check_overlap<3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}}, Configuration::Boundary, 1, 2);
+  // Lines from near one end of the edge on A to near the other on B, both ways.
+  const auto A = make_face<Exact, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  const auto B = make_face<Exact, 3>({{0, 0, 0}, {1, 0, 0}, {0, 0, 1}});
+  const auto cones = minimal_polytope<Exact, 3>(A, B).polytopes();
+  const HPoint<3> a0{0.125, 0.125, 0, 1}, a1{0.875, 0.0625, 0, 1}, b0{0.125, 0, 0.125, 1}, b1{0.875, 0, 0.0625, 1};
+  CHECK(in_some<3>(cones, line_vec<Exact, 3>(a0, b1)));
+  CHECK(in_some<3>(cones, line_vec<Exact, 3>(a1, b0)));
+}
+
+TEST_CASE("a triangle touching the inside of an edge with a vertex: two pointed parts") {
+  check_overlap<3>({{0, 0, 0}, {2, 0, 0}, {0, 1, 0}}, {{1, 0, 0}, {1, -1, 1}, {0, -1, 1}}, Configuration::Boundary, 1, 2);
+}
+
+TEST_CASE("segments sharing an end point (n = 2) and triangles sharing a vertex are pointed") {
+  check_overlap<2>({{0, 0}, {1, 0}}, {{0, 0}, {0, 1}}, Configuration::Boundary, 1, 1);
+  check_overlap<3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 0}, {-1, 0, 1}, {0, -1, 1}}, Configuration::Boundary, 1, 1);
+}
+
+TEST_CASE("a wall standing on a floor: two cut pairs of two parts each") {
+  check_overlap<3>({{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}}, {{0, -1, 0}, {0, 1, 0}, {0, 1, 1}, {0, -1, 1}},
+                   Configuration::Interior, 2, 2);
+}
+
+TEST_CASE("tetrahedra sharing a triangle (n = 4): four pointed parts") {
+  check_overlap<4>({{0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}},
+                   {{0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 1}}, Configuration::Boundary, 1, 4);
+}
