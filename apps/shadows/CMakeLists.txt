@@ -25,3 +25,8 @@ add_custom_command(OUTPUT ${NVIS_DEFAULT_MESH}
                    DEPENDS nvis_make_scenes
                    COMMENT "Generating the default scene's mesh")
 add_custom_target(nvis_scenes ALL DEPENDS ${NVIS_DEFAULT_MESH})
+
+add_executable(nvis_shadows_standalone EXCLUDE_FROM_ALL standalone.cpp command.cpp)
+set_target_properties(nvis_shadows_standalone PROPERTIES OUTPUT_NAME nvis-shadows RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(nvis_shadows_standalone PRIVATE nvis_shadows CLI11::CLI11)
+nvis_warnings(nvis_shadows_standalone)

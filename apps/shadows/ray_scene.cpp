@@ -108,3 +108,26 @@ bool RayScene::occluded(const Vec3& a, const Vec3& b) const {
 }
 
 }  // namespace nvis::shadows
+
+namespace nvis::shadows {
+
+void RayScene::occluded_packet(const Vec3& a, const Vec3* targets, int count, bool* blocked) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(32) int valid[kPacket];
+  RTCRay8 rays{};
+  for (int i = 0; i < kPacket; ++i) {
+    valid[i] = i < count ? -1 : 0;
+    const Vec3 d = i < count ? targets[i] - a : Vec3{0, 0, 1};
+    rays.org_x[i] = float(a[0]), rays.org_y[i] = float(a[1]), rays.org_z[i] = float(a[2]);
+    rays.dir_x[i] = float(d[0]), rays.dir_y[i] = float(d[1]), rays.dir_z[i] = float(d[2]);
+    rays.tnear[i] = 0;
+    rays.tfar[i] = 1.0f - 1e-4f;
+    rays.mask[i] = ~0u;
+    rays.time[i] = 0;
+  }
+  rtcOccluded8(valid, rtc_, &context, &rays);
+  for (int i = 0; i < count; ++i) blocked[i] = rays.tfar[i] < 0;
+}
+
+}  // namespace nvis::shadows

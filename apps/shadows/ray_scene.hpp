@@ -29,6 +29,10 @@ class RayScene {
   // geometry the light rests on does not count)? Lift a off its face by
   // offset() first.
   bool occluded(const scene::Vec3& a, const scene::Vec3& b) const;
+  // The same for up to 8 segments from one origin, as one Embree packet
+  // (shadow rays of one pixel are coherent): blocked[i] for targets[i].
+  static constexpr int kPacket = 8;
+  void occluded_packet(const scene::Vec3& a, const scene::Vec3* targets, int count, bool* blocked) const;
   // A length a little above single-precision noise at the scene's scale,
   // used to lift shadow-ray origins off their face.
   double offset() const { return offset_; }

@@ -55,13 +55,23 @@ double light_distance(const scene::AreaLight& light, const Vec3& o, const Vec3& 
   return t;
 }
 
-Vec3 estimate(const scene::AreaLight& light, const LightSampler& sampler, const RayScene& rays,
-              const SurfaceHit& hit, int spp, Pcg32& rng) {
-  if (!light.emits_towards(hit.x)) return {0, 0, 0};
+// Stratified estimate of E / L: jittered strata first, then uniform
+// samples; shadow rays go in packets of RayScene::kPacket.
+double estimate_phi(const LightSampler& sampler, const RayScene& rays, const SurfaceHit& hit, int spp, Pcg32& rng) {
   const int k = int(std::sqrt(double(spp)));
   const int strata = k * k;
   const Vec3 lifted = hit.x + rays.offset() * hit.n;
+  Vec3 targets[RayScene::kPacket];
+  double weight[RayScene::kPacket];
+  bool blocked[RayScene::kPacket];
   double sum = 0;
+  int pending = 0;
+  const auto flush = [&] {
+    rays.occluded_packet(lifted, targets, pending, blocked);
+    for (int i = 0; i < pending; ++i)
+      if (!blocked[i]) sum += weight[i];
+    pending = 0;
+  };
   for (int j = 0; j < spp; ++j) {
     double u = rng.uniform(), v = rng.uniform();
     if (j < strata) u = (j % k + u) / k, v = (j / k + v) / k;
@@ -69,12 +79,19 @@ Vec3 estimate(const scene::AreaLight& light, const LightSampler& sampler, const 
     const Vec3 d = y - hit.x;
     const double r2 = scene::dot(d, d);
     const double cx = scene::dot(hit.n, d);
-    if (cx <= 0 || r2 == 0) continue;
-    const double cy = std::abs(scene::dot(sampler.normal(), d));
-    if (rays.occluded(lifted, y)) continue;
-    sum += cx * cy / (r2 * r2);
+    if (cx <= 0 || r2 == 0) continue;  // below the horizon: no contribution
+    targets[pending] = y;
+    weight[pending] = cx * std::abs(scene::dot(sampler.normal(), d)) / (r2 * r2);
+    if (++pending == RayScene::kPacket) flush();
   }
-  return (sum * sampler.area() / spp) * light.radiance;
+  if (pending) flush();
+  return sum * sampler.area() / spp;
+}
+
+Vec3 estimate(const scene::AreaLight& light, const LightSampler& sampler, const RayScene& rays,
+              const SurfaceHit& hit, int spp, Pcg32& rng) {
+  if (!light.emits_towards(hit.x)) return {0, 0, 0};
+  return estimate_phi(sampler, rays, hit, spp, rng) * light.radiance;
 }
 
 Vec3 reflected(const scene::Scene& s, const SurfaceHit& hit, const Vec3& irradiance) {

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -21,11 +23,29 @@ namespace {
 
 namespace fs = std::filesystem;
 
+double cpu_now() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// Wall-clock and CPU seconds of f(). The machine may be shared, so both are
+// reported: CPU time does not grow when other processes take the cores.
+struct Cost {
+  double wall = 0, cpu = 0;
+};
+
+template <class F>
+Cost measure(F f) {
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu = cpu_now();
+  f();
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), cpu_now() - cpu};
+}
+
 template <class F>
 double timed(F f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return measure(f).wall;
 }
 
 void report_scene(const scene::Scene& s) {
@@ -42,7 +62,7 @@ struct Context {
   const scene::Scene& scene;
   const RayScene& rays;
   const Frame& frame;
-  double primary_seconds;
+  Cost primary;
   std::optional<Image> reference;
   std::vector<ImageResult> results;
 };
@@ -67,7 +87,7 @@ void make_reference(Context& c) {
   } else {
     double t = timed([&] { c.reference = shade_sampled(c.scene, c.rays, c.frame, n, render_options(c.o, seed)); });
     write_pfm(cached.string(), *c.reference);
-    std::fprintf(stderr, "reference: %d spp in %.2f s\n", n, t + c.primary_seconds);
+    std::fprintf(stderr, "reference: %d spp in %.2f s\n", n, t + c.primary.wall);
   }
   write_png((fs::path(c.o.out) / ("reference_" + std::to_string(n) + "spp.png")).string(), *c.reference,
             c.scene.exposure);
@@ -91,8 +111,10 @@ void render_sampled(Context& c) {
     ImageResult r;
     r.name = "sampled_" + std::to_string(spp) + "spp";
     r.spp = spp;
-    r.seconds = c.primary_seconds +
-                timed([&] { image = shade_sampled(c.scene, c.rays, c.frame, spp, render_options(c.o, c.o.seed)); });
+    const Cost cost =
+        measure([&] { image = shade_sampled(c.scene, c.rays, c.frame, spp, render_options(c.o, c.o.seed)); });
+    r.seconds = c.primary.wall + cost.wall;
+    r.cpu_seconds = c.primary.cpu + cost.cpu;
     record(c, std::move(r), image);
   }
 }
@@ -116,18 +138,23 @@ void render_exact(Context& c, const ExactMethod& m) {
   Image image;
   ImageResult r;
   r.name = "exact";
-  r.seconds = c.primary_seconds +
-              timed([&] { image = shade_exact(c.scene, c.frame, *m.visibility, render_options(c.o, c.o.seed)); });
+  const Cost cost = measure([&] { image = shade_exact(c.scene, c.frame, *m.visibility, render_options(c.o, c.o.seed)); });
+  r.seconds = c.primary.wall + cost.wall;
+  r.cpu_seconds = c.primary.cpu + cost.cpu;
   record(c, std::move(r), image);
 }
 
 void write_results(const Context& c) {
   nlohmann::json rows = nlohmann::json::array();
-  std::printf("%-22s %6s %10s %12s %9s  %s\n", "image", "spp", "time [s]", "RMSE", "PSNR [dB]", "file");
+  std::printf("%-22s %6s %9s %9s %12s %9s  %s\n", "image", "spp", "wall [s]", "CPU [s]", "RMSE", "PSNR [dB]", "file");
   for (const auto& r : c.results) {
-    std::printf("%-22s %6d %10.3f %12.6g %9.2f  %s\n", r.name.c_str(), r.spp, r.seconds, r.rmse, r.psnr,
-                r.file.c_str());
-    rows.push_back({{"name", r.name}, {"spp", r.spp}, {"seconds", r.seconds}, {"file", r.file}});
+    std::printf("%-22s %6d %9.3f %9.3f %12.6g %9.2f  %s\n", r.name.c_str(), r.spp, r.seconds, r.cpu_seconds, r.rmse,
+                r.psnr, r.file.c_str());
+    rows.push_back({{"name", r.name},
+                    {"spp", r.spp},
+                    {"seconds", r.seconds},
+                    {"cpu_seconds", r.cpu_seconds},
+                    {"file", r.file}});
     if (r.rmse >= 0) rows.back()["rmse"] = r.rmse, rows.back()["psnr"] = r.psnr;
   }
   const nlohmann::json doc{{"scene", c.scene.source},
@@ -135,7 +162,7 @@ void write_results(const Context& c) {
                            {"width", c.scene.camera.width},
                            {"height", c.scene.camera.height},
                            {"threads", c.o.threads},
-                           {"primary_seconds", c.primary_seconds},
+                           {"primary_seconds", c.primary.wall},
                            {"reference_spp", c.reference ? c.o.reference_spp : 0},
                            {"images", rows}};
   const fs::path file = fs::path(c.o.out) / "results.json";
@@ -152,8 +179,8 @@ int run_shadows(const ShadowsOptions& o) {
   std::optional<RayScene> rays;
   const double build = timed([&] { rays.emplace(s); });
   Frame frame;
-  const double primary = timed([&] { frame = trace_primary(s, *rays, render_options(o, o.seed)); });
-  std::fprintf(stderr, "Embree BVH %.3f s, primary rays %.3f s\n", build, primary);
+  const Cost primary = measure([&] { frame = trace_primary(s, *rays, render_options(o, o.seed)); });
+  std::fprintf(stderr, "Embree BVH %.3f s, primary rays %.3f s\n", build, primary.wall);
   Context c{o, s, *rays, frame, primary, std::nullopt, {}};
   // The exact method is built first, so that it fails before the long renders.
   std::optional<ExactMethod> exact;

@@ -26,7 +26,8 @@ struct ShadowsOptions {
 struct ImageResult {
   std::string name, file;
   int spp = 0;                // 0 for the exact method
-  double seconds = 0;         // primary rays + shading
+  double seconds = 0;         // wall clock: primary rays + shading
+  double cpu_seconds = 0;     // CPU time of all threads, the same work
   double rmse = -1, psnr = 0; // against the reference; -1 without one
 };
 
