@@ -20,9 +20,9 @@
 #include <string>
 #include <utility>
 
-#include "common/ratio_reporter.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/kernels/mpfr.hpp"
+#include "stability/cpu_table.hpp"
 #include "stability/polytope_inputs.hpp"
 #include "stability/ppl_cdd.hpp"
 
@@ -52,10 +52,17 @@ const Inputs<n>& inputs(Shape s) {
   return it->second;
 }
 
+// A floating kernel may reject valid faces (Double does on two octagons:
+// its double description loses a dimension); that is reported, not timed.
 template <class K, std::size_t n>
 void bm_build(benchmark::State& state, Shape s) {
   const auto& f = inputs<n>(s).faces;
   const Face<n> a = make_face<K, n>(f.a), b = make_face<K, n>(f.b);
+  try {
+    minimal_polytope<K, n>(a, b);
+  } catch (const Error& err) {
+    return state.SkipWithError(err.what());
+  }
   std::size_t v = 0, fc = 0, e = 0;
   for (auto _ : state) {
     const auto mp = minimal_polytope<K, n>(a, b);
@@ -103,7 +110,12 @@ void size_counters(benchmark::State& state, const Cones& cones) {
 // split at step i is the part this kernel itself produced at step i-1.
 template <class K, std::size_t n>
 void bm_split(benchmark::State& state, Shape s) {
-  const auto r = replay<K, n>(s);
+  Replay<K, n> r;
+  try {
+    r = replay<K, n>(s);
+  } catch (const Error& err) {
+    return state.SkipWithError(err.what());
+  }
   const auto& chain = inputs<n>(s).chain;
   if (r.hs.empty()) return state.SkipWithError("empty chain");
   std::optional<LineCone<K, n>> held;
@@ -198,7 +210,7 @@ void register_dimension() {
   }
 }
 
-// Our own flag: --ratio_csv=PATH writes the ratio table as CSV.
+// Our own flag: --ratio_csv=PATH writes the final table as CSV.
 std::string take_csv_flag(int& argc, char** argv) {
   const std::string flag = "--ratio_csv=";
   std::string path;
@@ -224,8 +236,8 @@ int main(int argc, char** argv) {
   register_dimension<3>();
   register_dimension<4>();
   register_dimension<5>();
-  nvis::bench::RatioReporter reporter({"double", "filtered", "exact", "mpfr106", "mpfr212", "ppl", "cdd"}, "double",
-                                      "filtered", "ppl", csv);
+  nvis::bench::CpuTable reporter({"double", "filtered", "exact", "mpfr106", "mpfr212", "ppl", "cdd"}, "double", "filtered",
+                                 {"ppl", "cdd"}, csv);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

@@ -175,6 +175,23 @@ std::optional<Cone<D, K>> follow(SplitResult<D, K>&& r, int side) {
   return first ? std::move(first) : std::move(second);
 }
 
+// The cap on the vertices of a chain's polytopes (NVIS_MAX_VERTICES,
+// default 1000): a 2-neighborly polytope split into p and N-p vertices gets
+// p(N-p) new ones, so unchecked chains in n >= 4 reach many thousands.
+inline std::size_t max_vertices() { return gen::env_u64("NVIS_MAX_VERTICES", 1000); }
+
+// A random side, or the other one when that part exists and the chosen one
+// exceeds the vertex cap.
+template <std::size_t D, class K>
+int pick_side(gen::Rng& rng, const SplitResult<D, K>& r) {
+  const int side = gen::uniform_int(rng, 0, 1) ? 1 : -1;
+  const auto& chosen = side > 0 ? r.positive : r.negative;
+  const auto& other = side > 0 ? r.negative : r.positive;
+  if (chosen && other && chosen->num_vertices() > max_vertices() && other->num_vertices() < chosen->num_vertices())
+    return -side;
+  return side;
+}
+
 // A chain of `length` splits of `start`, each through a random interior
 // point (toward_vertex = 0) or close to a vertex; the side is random.
 template <std::size_t n>
@@ -184,9 +201,10 @@ ChainSpec<n> make_chain(const LineCone<Filtered, n>& start, std::size_t length, 
   ChainSpec<n> spec;
   LineCone<Filtered, n> cur = start;
   for (std::size_t i = 0; i < length; ++i) {
-    ChainStep<n> s{flat_through<n>(rng, target_bivector<n>(rng, cur, toward_vertex), nudge),
-                   gen::uniform_int(rng, 0, 1) ? 1 : -1};
-    auto next = follow(split(cur, flat_vec<Filtered, n>(s.flat, 1)), s.side);
+    ChainStep<n> s{flat_through<n>(rng, target_bivector<n>(rng, cur, toward_vertex), nudge), 1};
+    auto parts = split(cur, flat_vec<Filtered, n>(s.flat, 1));
+    s.side = pick_side(rng, parts);
+    auto next = follow(std::move(parts), s.side);
     spec.push_back(s);
     if (!next) break;
     cur = std::move(*next);

@@ -1,0 +1,90 @@
+#pragma once
+// Split chains of the stability sweep: a chain recorded with Filtered is
+// replayed by a kernel; every intermediate polytope (both parts of every
+// split) goes through nvis::validate with that kernel's own predicates, and
+// the followed part is compared with Exact's replay (same vertices, facets,
+// incidences and edges). An nvis::Error (or any exception) from a floating
+// kernel ends the chain as failed.
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <optional>
+#include <vector>
+
+#include "nvis/polytope/validate.hpp"
+#include "stability/polytope_inputs.hpp"
+
+namespace nvis::stab {
+
+inline constexpr std::size_t never = SIZE_MAX;
+
+struct ChainOutcome {
+  std::size_t failed_at = never;      // first step with an invalid polytope or an error
+  std::size_t mismatch_at = never;    // first step whose combinatorics differ from Exact's
+  std::vector<double> split_ns;       // time of each split
+  std::size_t final_vertices = 0;
+};
+
+template <class A, class B>
+bool same_combinatorics(const A& a, const B& b) {
+  return a.num_vertices() == b.num_vertices() && a.num_facets() == b.num_facets() && a.incidence() == b.incidence() &&
+         a.edges() == b.edges();
+}
+
+template <std::size_t D, class K>
+bool valid_parts(const SplitResult<D, K>& r) {
+  for (const auto* part : {&r.positive, &r.negative})
+    if (*part && !validate(**part).ok()) return false;
+  return true;
+}
+
+// Exact's replay: the followed polytope after each step (ref[0] is the
+// start); shorter than the chain if both parts of a split were empty.
+template <std::size_t n>
+std::vector<LineCone<Exact, n>> exact_replay(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& spec) {
+  std::vector<LineCone<Exact, n>> ref{bench::minimal_cone<Exact, n>(faces)};
+  for (const auto& s : spec) {
+    auto next = bench::follow(split(ref.back(), flat_vec<Exact, n>(s.flat, 1)), s.side);
+    if (!next) break;
+    ref.push_back(std::move(*next));
+  }
+  return ref;
+}
+
+template <class K, std::size_t n>
+void replay_steps(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& spec,
+                  const std::vector<LineCone<Exact, n>>& ref, ChainOutcome& out, std::size_t& step) {
+  using Clock = std::chrono::steady_clock;
+  std::optional<LineCone<K, n>> cur = bench::minimal_cone<K, n>(faces);
+  if (!validate(*cur).ok()) out.failed_at = 0;
+  if (!same_combinatorics(*cur, ref[0])) out.mismatch_at = 0;
+  for (step = 1; step <= spec.size(); ++step) {
+    const auto h = flat_vec<K, n>(spec[step - 1].flat, 1);
+    const auto t0 = Clock::now();
+    auto parts = split(*cur, h);
+    out.split_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
+    if (out.failed_at == never && !valid_parts(parts)) out.failed_at = step;
+    cur = bench::follow(std::move(parts), spec[step - 1].side);
+    const bool ref_has = step < ref.size();
+    if (out.mismatch_at == never && (!cur || !ref_has || !same_combinatorics(*cur, ref[step]))) out.mismatch_at = step;
+    if (!cur) break;
+  }
+  if (cur) out.final_vertices = cur->num_vertices();
+}
+
+template <class K, std::size_t n>
+ChainOutcome replay_checked(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& spec,
+                            const std::vector<LineCone<Exact, n>>& ref) {
+  ChainOutcome out;
+  std::size_t step = 0;
+  try {
+    replay_steps<K, n>(faces, spec, ref, out, step);
+  } catch (const std::exception&) {
+    if (out.failed_at == never) out.failed_at = step;
+    if (out.mismatch_at == never) out.mismatch_at = step;
+  }
+  return out;
+}
+
+}  // namespace nvis::stab
