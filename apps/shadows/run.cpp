@@ -29,6 +29,13 @@ double cpu_now() {
   return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
+// The process's peak resident memory so far (Linux reports KiB).
+double peak_rss_mib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
 // Wall-clock and CPU seconds of f(). The machine may be shared, so both are
 // reported: CPU time does not grow when other processes take the cores.
 struct Cost {
@@ -163,11 +170,12 @@ void write_results(const Context& c) {
                            {"height", c.scene.camera.height},
                            {"threads", c.o.threads},
                            {"primary_seconds", c.primary.wall},
+                           {"peak_rss_mib", peak_rss_mib()},
                            {"reference_spp", c.reference ? c.o.reference_spp : 0},
                            {"images", rows}};
   const fs::path file = fs::path(c.o.out) / "results.json";
   std::ofstream(file) << doc.dump(2) << "\n";
-  std::printf("results: %s\n", file.c_str());
+  std::printf("peak memory %.0f MiB; results: %s\n", peak_rss_mib(), file.c_str());
 }
 
 }  // namespace
