@@ -19,7 +19,7 @@ struct ShadowsOptions {
   std::string precompute = "all";
   std::string cache;               // default: <out>/visibility-<hash>.nvis
   std::uint64_t seed = 1;
-  double diff_gain = 4;
+  double diff_gain = 32;
 };
 
 // One rendered image and what it cost.
