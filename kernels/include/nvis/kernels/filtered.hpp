@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <tuple>
 
 #include "nvis/kernels/exact.hpp"
@@ -52,36 +53,36 @@ inline FilterStats& filter_stats() {
 struct Filtered {
   static constexpr const char* name = "filtered";
   static constexpr bool certified = true;
+  // Determinant predicates may first try a column-maxima static filter
+  // (geometry/orientation.hpp), cheaper than PermDouble's bookkeeping.
+  static constexpr bool determinant_filter = true;
 
   template <std::size_t D>
   using Vec = FilteredVec<D>;
 
   template <class F>
   static Sign sign(F&& f) {
-    {
-      const PermDouble r = f(As<PermDouble>{});
-      const double b = r.error_bound();
-      if (std::fabs(r.v) > b && std::isfinite(r.v)) {
-        ++filter_stats().static_hits;
-        return sign_of(r.v);
-      }
-      if (r.v == 0 && r.p == 0) {  // every monomial is exactly zero
-        ++filter_stats().static_hits;
-        return Sign::Zero;
-      }
-      if (std::isfinite(r.p) && modular_zero(f, std::ilogb(r.p) + 2)) {
-        ++filter_stats().modular_hits;
-        return Sign::Zero;
-      }
+    const PermDouble r = f(As<PermDouble>{});
+    const double b = r.error_bound();
+    if (std::fabs(r.v) > b && std::isfinite(r.v)) {
+      ++filter_stats().static_hits;
+      return sign_of(r.v);
     }
-    {
-      RoundingGuard guard;
-      const IntervalSign s = interval_sign(f(As<Interval>{}));
-      if (s.certain) {
-        ++filter_stats().interval_hits;
-        return s.sign;
-      }
+    if (r.v == 0 && r.p == 0) {  // every monomial is exactly zero
+      ++filter_stats().static_hits;
+      return Sign::Zero;
     }
+    // A shallow expression (a 2x2 determinant) is cheaper in intervals than
+    // modulo primes, and on small integers its interval is the exact point 0.
+    const bool shallow = r.d <= shallow_depth;
+    if (shallow)
+      if (const auto s = interval_stage(f)) return *s;
+    if (std::isfinite(r.p) && modular_zero(f, std::ilogb(r.p) + 2)) {
+      ++filter_stats().modular_hits;
+      return Sign::Zero;
+    }
+    if (!shallow)
+      if (const auto s = interval_stage(f)) return *s;
     ++filter_stats().exact_calls;
     return Exact::sign(f);
   }
@@ -204,6 +205,17 @@ struct Filtered {
   }
 
  private:
+  static constexpr int shallow_depth = 3;
+
+  template <class F>
+  static std::optional<Sign> interval_stage(F& f) {
+    RoundingGuard guard;
+    const IntervalSign s = interval_sign(f(As<Interval>{}));
+    if (!s.certain) return std::nullopt;
+    ++filter_stats().interval_hits;
+    return s.sign;
+  }
+
   // mpz_get_d truncates toward zero, so z lies between d and the next
   // double away from zero.
   static Interval to_interval(const mpz_class& z) {

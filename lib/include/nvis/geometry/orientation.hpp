@@ -10,11 +10,13 @@
 // products are unrolled at compile time, each output blade's first term
 // assigned rather than added to a zero, which matters for exact number types.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 
 #include "nvis/algebra/products.hpp"
 #include "nvis/geometry/point.hpp"
+#include "nvis/kernels/perm_double.hpp"
 #include "nvis/kernels/sign.hpp"
 
 namespace nvis {
@@ -88,9 +90,11 @@ template <class T, std::size_t N>
 T determinant(const std::array<std::array<double, N>, N>& rows) {
   if constexpr (N >= 2) {
     if (detail::all_affine<N>(rows)) {
+      std::array<T, N - 1> base;  // converted once: conversions cost in exact and modular types
+      for (std::size_t j = 0; j + 1 < N; ++j) base[j] = T(rows[0][j]);
       std::array<std::array<T, N - 1>, N - 1> d;
       for (std::size_t i = 0; i + 1 < N; ++i)
-        for (std::size_t j = 0; j + 1 < N; ++j) d[i][j] = T(rows[i + 1][j]) - T(rows[0][j]);
+        for (std::size_t j = 0; j + 1 < N; ++j) d[i][j] = T(rows[i + 1][j]) - base[j];
       const T det = detail::unrolled_determinant<T, N - 1>(d);
       return (N - 1) % 2 == 0 ? det : T(-det);
     }
@@ -101,8 +105,57 @@ T determinant(const std::array<std::array<double, N>, N>& rows) {
   return detail::unrolled_determinant<T, N>(t);
 }
 
+namespace detail {
+
+// A semi-static filter for affine rows (CGAL's static filters for
+// orientation): the double determinant of the differences, and a bound on
+// its error from the column maxima, so no per-operation bookkeeping. The
+// expression is the one PermDouble bounds (same operations, depth
+// M(M+1)/2 for the unrolled M x M wedge of differences), and its permanent
+// is at most M! times the product over columns of max_i (|r_ij| + |r_0j|);
+// the factor (1 + 2^-40) covers the roundings of that product. Valid under
+// PermDouble's conditions: every input in [2^-120, 2^120] or zero.
+// Returns Zero when it cannot decide.
+template <std::size_t N>
+Sign column_filter(const std::array<std::array<double, N>, N>& rows) {
+  constexpr std::size_t M = N - 1;
+  std::array<double, M> col{};
+  bool safe = true;  // branch-free: the test is on every input
+  auto ok = [](double a) { return (a <= 0x1p120) & ((a >= 0x1p-120) | (a == 0)); };
+  for (std::size_t j = 0; j < M; ++j) {
+    const double a0 = std::fabs(rows[0][j]);
+    safe &= ok(a0);
+    for (std::size_t i = 1; i < N; ++i) {
+      const double a = std::fabs(rows[i][j]);
+      safe &= ok(a);
+      const double s = a + a0;
+      col[j] = s > col[j] ? s : col[j];
+    }
+  }
+  if (!safe) return Sign::Zero;
+  double perm = 1;
+  for (std::size_t j = 0; j < M; ++j) perm *= col[j] * static_cast<double>(j + 1);
+  constexpr int depth = static_cast<int>(M * (M + 1) / 2);
+  const double bound = PermDouble::bound_factor(depth) * perm * (1 + 0x1p-40);
+  const double det = determinant<double, N>(rows);
+  if (det > bound) return Sign::Positive;
+  if (det < -bound) return Sign::Negative;
+  return Sign::Zero;
+}
+
+}  // namespace detail
+
+// Kernels that declare `determinant_filter` (Filtered) try the column filter
+// first; its answers are certain, so the kernel's own stages only see what
+// it leaves.
 template <class K, std::size_t N>
 Sign orientation(const std::array<std::array<double, N>, N>& rows) {
+  if constexpr (requires { K::determinant_filter; } && N >= 2) {
+    if (detail::all_affine<N>(rows)) {
+      const Sign s = detail::column_filter<N>(rows);
+      if (s != Sign::Zero) return s;
+    }
+  }
   return K::sign([&rows](auto tag) {
     using T = typename decltype(tag)::type;
     return determinant<T, N>(rows);
