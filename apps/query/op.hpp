@@ -27,5 +27,9 @@ std::string op_names();
 
 nlohmann::json answer_side(const Query&);
 nlohmann::json answer_stabs(const Query&);
+nlohmann::json answer_minimal_polytope(const Query&);
+nlohmann::json answer_split(const Query&);
+nlohmann::json answer_visible(const Query&);
+nlohmann::json answer_visible_from_point(const Query&);
 
 }  // namespace nvis::query

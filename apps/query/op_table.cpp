@@ -10,6 +10,10 @@ namespace {
 constexpr std::pair<std::string_view, OpFunction> op_table[] = {
     {"side", &answer_side},
     {"stabs", &answer_stabs},
+    {"minimal_polytope", &answer_minimal_polytope},
+    {"split", &answer_split},
+    {"visible", &answer_visible},
+    {"visible_from_point", &answer_visible_from_point},
 };
 
 }  // namespace

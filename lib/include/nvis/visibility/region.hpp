@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "nvis/geometry/stabs.hpp"
 #include "nvis/polytope/split.hpp"
 #include "nvis/visibility/bsp.hpp"
 #include "nvis/visibility/line_maps.hpp"
