@@ -7,6 +7,8 @@
 // decided.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -86,15 +88,17 @@ void report_signs(InputClass c) {
   filter_stats() = {};
   for (const auto& s : bench::side_cases<n>(c)) benchmark::DoNotOptimize(side<Filtered, n>(s.p, s.q, s.flat));
   const FilterStats f = filter_stats();
+  // What orientation's column filter settled never reaches Filtered::sign.
+  const unsigned long long column = num_cases - (f.static_hits + f.modular_hits + f.interval_hits + f.exact_calls);
   std::size_t stab_wrong = 0;
   const auto& de = bench::stab_cases<Double, n>(c);
   const auto& ex = bench::stab_cases<Exact, n>(c);
   for (std::size_t i = 0; i < de.size(); ++i)
     stab_wrong += stabs<Double, n>(de[i].p, de[i].q, de[i].face) != stabs<Exact, n>(ex[i].p, ex[i].q, ex[i].face);
   std::printf("n=%zu %-10s side wrong: double %4zu  mpfr106 %4zu  mpfr212 %4zu   stabs wrong: double %4zu   "
-              "filtered stages: static %4llu modular %4llu interval %4llu exact %4llu   (of %zu)\n",
+              "filtered stages: column %4llu static %4llu modular %4llu interval %4llu exact %4llu   (of %zu)\n",
               n, std::string(to_string(c)).c_str(), side_disagreements<Double, n>(c),
-              side_disagreements<Mpfr<106>, n>(c), side_disagreements<Mpfr<212>, n>(c), stab_wrong, f.static_hits,
+              side_disagreements<Mpfr<106>, n>(c), side_disagreements<Mpfr<212>, n>(c), stab_wrong, column, f.static_hits,
               f.modular_hits, f.interval_hits, f.exact_calls, num_cases);
 }
 
@@ -151,7 +155,9 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   for_dimensions(std::make_index_sequence<4>{});
-  nvis::bench::RatioReporter reporter({"double", "filtered", "exact", "mpfr106", "mpfr212", "epick_d"}, "double",
+  const auto colour = isatty(fileno(stdout)) ? benchmark::ConsoleReporter::OO_Defaults
+                                             : benchmark::ConsoleReporter::OO_Tabular;
+  nvis::bench::RatioReporter reporter(colour, {"double", "filtered", "exact", "mpfr106", "mpfr212", "epick_d"}, "double",
                                       "filtered", "epick_d", csv);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

@@ -17,9 +17,10 @@ namespace nvis::bench {
 
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
-  RatioReporter(std::vector<std::string> columns, std::string baseline, std::string focus, std::string anchor,
+  RatioReporter(OutputOptions options, std::vector<std::string> columns, std::string baseline, std::string focus, std::string anchor,
                 std::string csv_path)
-      : columns_(std::move(columns)),
+      : ConsoleReporter(options),
+        columns_(std::move(columns)),
         baseline_(std::move(baseline)),
         focus_(std::move(focus)),
         anchor_(std::move(anchor)),
