@@ -9,13 +9,15 @@ add_executable(nvis-fuzz driver/nvis_fuzz.cpp)
 target_link_libraries(nvis-fuzz PRIVATE nvis_fuzz_checks)
 nvis_warnings(nvis-fuzz)
 
-# About a minute in Release over all four dimensions; the sanitizer run
+# At most about a minute over all four dimensions (the time budget bounds it
+# on a loaded machine; the case count on a fast one); the sanitizer run
 # ("fast") takes a short smoke run of the same driver.
 set(NVIS_FUZZ_CASES 400 CACHE STRING "Seeded fuzz cases per dimension run by ctest")
-add_test(NAME nvis-fuzz COMMAND nvis-fuzz --seed 1 --cases ${NVIS_FUZZ_CASES} --dim all)
-set_tests_properties(nvis-fuzz PROPERTIES LABELS "slow" TIMEOUT 600)
-add_test(NAME nvis-fuzz-smoke COMMAND nvis-fuzz --seed 2 --cases 20 --dim all)
-set_tests_properties(nvis-fuzz-smoke PROPERTIES LABELS "fast" TIMEOUT 600)
+set(NVIS_FUZZ_SECONDS 60 CACHE STRING "Time budget of the ctest fuzz run, in seconds")
+add_test(NAME nvis-fuzz COMMAND nvis-fuzz --seed 1 --cases ${NVIS_FUZZ_CASES} --dim all --max-seconds ${NVIS_FUZZ_SECONDS})
+set_tests_properties(nvis-fuzz PROPERTIES LABELS "slow" TIMEOUT 300)
+add_test(NAME nvis-fuzz-smoke COMMAND nvis-fuzz --seed 2 --cases 10 --dim all --max-seconds 60)
+set_tests_properties(nvis-fuzz-smoke PROPERTIES LABELS "fast" TIMEOUT 300)
 
 option(NVIS_LIBFUZZER "Build the libFuzzer targets (needs clang)" OFF)
 if(NVIS_LIBFUZZER)

@@ -23,17 +23,15 @@ struct FaceInput {
 
 enum class FaceKind { Regular, Degenerate, NotPlanar, TooFew, NonFinite, Loose };
 
-// `span` points from the pool's grid (or fresh ones), then combinations.
+// The basis points, then `extra` combinations of them (or pool points for a
+// loose face), then the kind's defect.
 template <std::size_t n>
-FaceInput<n> random_face_input(Source& src, const Pool<n>& pool, FaceKind kind) {
+FaceInput<n> face_from_basis(Source& src, const Pool<n>& pool, const std::vector<GridPoint<n>>& basis, FaceKind kind,
+                             std::size_t max_extra = 4) {
   FaceInput<n> in;
   in.exact = pool.exact;
-  const std::size_t span = kind == FaceKind::Degenerate || kind == FaceKind::TooFew ? n - 1 : n;
-  std::vector<GridPoint<n>> basis;
-  for (std::size_t i = 0; i < span; ++i)
-    basis.push_back(src.chance(3) ? random_grid_point<n>(src, 3) : pool.grid[src.below(pool.grid.size())]);
   in.grid = basis;
-  const std::size_t extra = src.below(5);
+  const std::size_t extra = src.below(max_extra + 1);
   for (std::size_t i = 0; i < extra; ++i) {
     if (kind == FaceKind::Loose)
       in.grid.push_back(pool.grid[src.below(pool.grid.size())]);
@@ -53,6 +51,16 @@ FaceInput<n> random_face_input(Source& src, const Pool<n>& pool, FaceKind kind) 
     in.exact = false;
   }
   return in;
+}
+
+// `span` points from the pool's grid (or fresh small ones), then the rest.
+template <std::size_t n>
+FaceInput<n> random_face_input(Source& src, const Pool<n>& pool, FaceKind kind) {
+  const std::size_t span = kind == FaceKind::Degenerate || kind == FaceKind::TooFew ? n - 1 : n;
+  std::vector<GridPoint<n>> basis;
+  for (std::size_t i = 0; i < span; ++i)
+    basis.push_back(src.chance(3) ? random_grid_point<n>(src, 3) : pool.grid[src.below(pool.grid.size())]);
+  return face_from_basis<n>(src, pool, basis, kind);
 }
 
 template <std::size_t n>

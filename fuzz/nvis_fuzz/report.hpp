@@ -28,6 +28,12 @@ class Report {
   // libFuzzer targets stop at the first failure so that the fuzzer keeps the
   // input and can minimize it.
   void abort_on_failure(bool on) { abort_on_failure_ = on; }
+  // Expensive checks print their input on stderr before they run, so that
+  // an input that hangs can be recovered.
+  void trace(bool on) { trace_ = on; }
+  void trace_input(const std::string& check, const std::string& input) const {
+    if (trace_) std::fprintf(stderr, "  %s on %s\n", check.c_str(), input.c_str());
+  }
 
   const std::vector<Failure>& failures() const { return failures_; }
   const std::map<std::string, std::uint64_t>& checks() const { return checks_; }
@@ -36,7 +42,7 @@ class Report {
  private:
   std::map<std::string, std::uint64_t> checks_, double_;
   std::vector<Failure> failures_;
-  bool abort_on_failure_ = false;
+  bool abort_on_failure_ = false, trace_ = false;
 };
 
 }  // namespace nvis::fuzz

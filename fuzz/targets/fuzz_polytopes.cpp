@@ -1,0 +1,7 @@
+// libFuzzer target: the minimal polytope and split chain checks of
+// nvis_fuzz/checks.hpp on decoded bytes.
+#include "targets/target.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return nvis::fuzz::run_target(data, size, nvis::fuzz::kPolytopes);
+}
