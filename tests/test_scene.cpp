@@ -152,6 +152,8 @@ TEST_CASE("faces: convex planar kept, non-convex and non-planar triangulated, de
   REQUIRE(sq.faces.size() == 1);
   CHECK(sq.faces[0].vertices.size() == 4);
   CHECK(sq.stats.kept == 1);
+  // CRLF line ends are fine.
+  CHECK(load_faces("v 0 0 0\r\nv 1 0 0\r\nv 1 0 1\r\nf 1 2 3\r\n", "crlf").faces.size() == 1);
   // Zero-area faces are dropped and counted.
   const Scene d = load_faces(kQuadObj + "f 1 1 2\nf 1 2 1 2\n", "degenerate");
   CHECK(d.faces.size() == 1);

@@ -36,6 +36,7 @@ inline std::vector<std::size_t> check_obj_vertex_lines(const std::string& file) 
   std::vector<std::size_t> lines;
   std::string line;
   for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
     if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
     std::istringstream fields(line.substr(2));
     for (int c = 0; c < 3; ++c) {
