@@ -4,6 +4,8 @@
 // and vertical column sides whose top and bottom corners share x and z).
 // The roof shadows the columns and the ground; the columns shadow each
 // other. Deterministic: the same file every time.
+#include <unistd.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -92,7 +94,9 @@ void ground(Obj& o) {
 }
 
 bool write(const Obj& o, const std::string& file) {
-  const std::string tmp = file + ".part";
+  // Several build trees may generate the same file at once: each writes its
+  // own temporary and renames it into place.
+  const std::string tmp = file + ".part" + std::to_string(getpid());
   {
     std::ofstream out(tmp);
     out << "# nvis default scene: roof lattice on columns over a tiled ground (apps/shadows/make_scenes.cpp)\n";
