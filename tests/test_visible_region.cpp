@@ -75,7 +75,13 @@ TEST_CASE("no occluder: all of A is seen") {
   CHECK(r.fraction == Approx(1).epsilon(1e-12));
   CHECK(r.volume == Approx(1).epsilon(1e-12));
   REQUIRE(r.regions.size() == 1);
-  CHECK(r.regions[0].size() == 4);
+  REQUIRE(r.regions[0].size() == 4);
+  // In cyclic order: consecutive vertices differ in one coordinate.
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& u = r.regions[0][i];
+    const auto& w = r.regions[0][(i + 1) % 4];
+    CHECK(((u[0] != w[0]) + (u[1] != w[1])) == 1);
+  }
 }
 
 TEST_CASE("a half-plane occluder hides an exactly known part") {

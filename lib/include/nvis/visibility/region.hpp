@@ -18,6 +18,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "nvis/geometry/stabs.hpp"
@@ -56,6 +57,15 @@ class RegionQuery {
 
   VisibleRegion<n> query(const Point<n>& p) const {
     check_on_b(p);
+    return query_near(p);
+  }
+
+  // The same without the exact on-B test, for a point that lies on B only up
+  // to rounding (a renderer's hit point recomputed in doubles on B's plane,
+  // which a double can rarely hit exactly): the part of A seen along the
+  // lines x ^ p, x in A, which the tree classifies as it would any line.
+  VisibleRegion<n> query_near(const Point<n>& p) const {
+    if (!is_finite<n>(p)) throw Error("point.finite", "the point has a NaN or infinite coordinate");
     const HVec<K, n> P = point_vec<K, n>(p);
     const Sign ap = K::sign_dot(s_.shaft.ha, P);
     VisibleRegion<n> out;
@@ -163,10 +173,33 @@ class RegionQuery {
     return x;
   }
 
+  // Vertex order: for n = 3 the cycle of the polygon's edges (renderers
+  // want polygons in order), otherwise the cone's order.
+  static std::vector<std::size_t> vertex_order(const Region& r) {
+    std::vector<std::size_t> order;
+    if constexpr (n == 3) {
+      std::vector<std::array<std::size_t, 2>> adj(r.num_vertices(), {SIZE_MAX, SIZE_MAX});
+      for (const Edge& e : r.edges())
+        for (int k = 0; k < 2; ++k) (adj[e[k]][0] == SIZE_MAX ? adj[e[k]][0] : adj[e[k]][1]) = e[1 - k];
+      std::size_t prev = SIZE_MAX, cur = 0;
+      while (order.size() < r.num_vertices() && cur != SIZE_MAX) {
+        order.push_back(cur);
+        const std::size_t next = adj[cur][0] != prev ? adj[cur][0] : adj[cur][1];
+        prev = cur;
+        cur = next;
+        if (cur == 0) break;
+      }
+      if (order.size() == r.num_vertices()) return order;
+      order.clear();
+    }
+    for (std::size_t i = 0; i < r.num_vertices(); ++i) order.push_back(i);
+    return order;
+  }
+
   std::vector<Point<n>> lift(const Region& r) const {
     std::vector<Point<n>> out;
-    for (const auto& v : r.vertices()) {
-      const auto x = full(v);
+    for (std::size_t i : vertex_order(r)) {
+      const auto x = full(r.vertex(i));
       Point<n> q;
       for (std::size_t i = 0; i < n; ++i) q[i] = x[i] / x[n];
       out.push_back(q);
