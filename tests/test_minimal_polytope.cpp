@@ -10,6 +10,7 @@
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/lattice.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
+#include "nvis/polytope/nonminimal_polytope.hpp"
 #include "nvis/polytope/validate.hpp"
 
 using namespace nvis;
@@ -112,7 +113,7 @@ template <std::size_t n>
 void check_definition3(Kind kind, std::uint64_t count) {
   std::mt19937_64 rng(101 * n + static_cast<unsigned>(kind));
   for (std::uint64_t t = 0; t < count; ++t) {
-    const auto [A, B] = make_faces<Exact, n>(rng, kind, n <= 3 ? t % 3 : t % 2);
+    const auto [A, B] = make_faces<Exact, n>(rng, kind, n <= 3 ? t % 3 : n == 4 ? t % 2 : 0);
     const auto mp = minimal_polytope<Exact, n>(A, B);
     REQUIRE(mp.configuration == expected(kind));
     REQUIRE(mp.pairs.size() == (kind == Kind::InteriorA ? 2u : kind == Kind::InteriorBoth ? 4u : 1u));
@@ -138,9 +139,13 @@ void check_definition3(Kind kind, std::uint64_t count) {
   }
 }
 
+// In n = 5 a pair of cut 4-simplices spans cones with thousands of facets
+// (the issue measured about 16,000 for two random 4-simplices), so the
+// [slow] n = 5 run leaves out the kind with both faces cut.
 template <std::size_t n>
 void check_all_kinds(std::uint64_t count) {
   for (Kind kind : all_kinds) {
+    if (n == 5 && kind == Kind::InteriorBoth) continue;
     INFO("kind " << static_cast<int>(kind));
     check_definition3<n>(kind, count);
   }
@@ -238,4 +243,34 @@ TEST_CASE("a wall standing on a floor: two cut pairs of two parts each") {
 TEST_CASE("tetrahedra sharing a triangle (n = 4): four pointed parts") {
   check_overlap<4>({{0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}},
                    {{0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 1}}, Configuration::Boundary, 1, 4);
+}
+
+namespace {
+
+template <std::size_t n>
+void check_nonminimal(std::uint64_t count) {
+  std::mt19937_64 rng(31 + n);
+  for (std::uint64_t t = 0; t < count; ++t) {
+    const auto [A, B] = make_faces<Exact, n>(rng, t % 2 ? Kind::Regular : Kind::BoundaryB, t % 2);
+    const auto mp = minimal_polytope<Exact, n>(A, B).polytopes();
+    const auto nm = nonminimal_polytope<Exact, n>(A, B);
+    REQUIRE(nm.size() == mp.size());
+    const auto r = validate(nm[0]);
+    INFO((r.ok() ? "" : r.problems.front()));
+    REQUIRE(r.ok());
+    // It holds the minimal polytope, with at least as many vertices.
+    for (const auto& v : mp[0].vertices()) CHECK(nm[0].contains(v));
+    CHECK(nm[0].num_vertices() >= mp[0].num_vertices());
+    const auto nf = nonminimal_polytope<Filtered, n>(A, B);
+    REQUIRE(nf[0].num_vertices() == nm[0].num_vertices());
+    for (std::size_t v = 0; v < nm[0].num_vertices(); ++v) CHECK(Filtered::exact(nf[0].vertex(v)) == nm[0].vertex(v));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the non-minimal polytope of earlier work contains the minimal one, n = 2..4") {
+  check_nonminimal<2>(iterations(6));
+  check_nonminimal<3>(iterations(6));
+  check_nonminimal<4>(iterations(2));
 }

@@ -7,7 +7,8 @@
 // by repeated Bajaj-Pascucci splits, as Nirenstein et al. (2002) and Mora et
 // al. (2005) split a bounding polytope of Plucker space by the edges'
 // hyperplanes. The initial simplex is the cone over the simplex
-// {x_k >= -M (k != m), sum_(k != m) x_k <= M} of the chart psi(x) = 1, with
+// {|psi_m| x_k >= -M (k != m), |psi_m| sum_(k != m) x_k <= M} of the chart
+// psi(x) = 1, with
 // psi the sum of all these constraints, so it contains every line a_i ^ b_j
 // once M (a power of two) is large enough, which is checked exactly.
 // Defined for regular pairs and for boundary pairs with no line a_i ^ b_j
@@ -38,18 +39,22 @@ typename K::template Vec<D> oriented_to(const typename K::template Vec<D>& h,
   return h;
 }
 
-// M psi + e_k (k < D), or M psi - sum_(k != m) e_k for k == D.
+// M psi + |psi_m| e_k (k < D), or M psi - |psi_m| sum_(k != m) e_k for
+// k == D: homogeneous of degree 1 in psi (`sigma` is the sign of psi_m), so
+// every representative of psi gives the same hyperplane, as the kernels
+// require.
 template <std::size_t D, class K>
 typename K::template Vec<D> box_constraint(const typename K::template Vec<D>& psi, double M, std::size_t k,
-                                           std::size_t m) {
+                                           std::size_t m, int sigma) {
   return K::template apply<D>(
-      [M, k, m](auto, const auto& p) {
+      [M, k, m, sigma](auto, const auto& p) {
         auto r = p;
+        const auto unit = p[m] * sigma;
         for (std::size_t i = 0; i < D; ++i) {
-          r[i] = r[i] * M;
-          if (k == D && i != m) r[i] = r[i] - 1;
+          r[i] = p[i] * M;
+          if (k == D && i != m) r[i] = r[i] - unit;
         }
-        if (k < D) r[k] = r[k] + 1;
+        if (k < D) r[k] = r[k] + unit;
         return r;
       },
       psi);
@@ -58,14 +63,18 @@ typename K::template Vec<D> box_constraint(const typename K::template Vec<D>& ps
 template <std::size_t D, class K>
 std::vector<typename K::template Vec<D>> initial_simplex(const typename K::template Vec<D>& psi,
                                                          const std::vector<typename K::template Vec<D>>& gens) {
+  // The first coordinate where psi is not zero (an exact sign, so every
+  // certified kernel picks the same one).
   std::size_t m = 0;
-  const auto a = K::approx(psi);
-  for (std::size_t i = 0; i < D; ++i)
-    if (a[i] != 0 && (a[m] == 0 || std::abs(a[i]) > std::abs(a[m]))) m = i;
+  const auto coordinate = [&psi](std::size_t i) {
+    return K::sign_apply([i](auto, const auto& p) { return p[i]; }, psi);
+  };
+  while (m + 1 < D && coordinate(m) == Sign::Zero) ++m;
+  const int sigma = to_int(coordinate(m));
   for (double M = 1;; M *= 2) {
     std::vector<typename K::template Vec<D>> cs;
     for (std::size_t k = 0; k <= D; ++k)
-      if (k != m) cs.push_back(box_constraint<D, K>(psi, M, k, m));
+      if (k != m) cs.push_back(box_constraint<D, K>(psi, M, k, m, sigma));
     bool inside = true;
     for (const auto& c : cs)
       for (const auto& g : gens) inside = inside && K::sign_dot(c, g) != Sign::Negative;

@@ -85,11 +85,16 @@ Cone<D, K> cone_of_constraints(const std::vector<typename K::template Vec<D>>& c
 // pointed, otherwise its k + 1 fan parts, in the order of fan_constraints.
 template <std::size_t D, class K>
 void pointed_pieces(const std::vector<typename K::template Vec<D>>& gens, std::vector<Cone<D, K>>& out) {
-  const auto f = cone_facets<D, K>(gens);
-  if (f.lineality.empty()) {
+  // hull() reports a generator on every facet (the same exact criterion), so
+  // a pointed cone costs one double description.
+  try {
     out.push_back(Cone<D, K>::hull(gens));
     return;
+  } catch (const Error& e) {
+    if (e.rule() != "cone.not_pointed") throw;
   }
+  const auto f = cone_facets<D, K>(gens);
+  if (f.lineality.empty()) throw Error("cone.not_pointed", "hull() and cone_facets() disagree on pointedness");
   const auto basis = basis_of<D, K>(f.lineality);
   for (std::size_t j = 0; j <= basis.size(); ++j) {
     auto cs = f.facets;
