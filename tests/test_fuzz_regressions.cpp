@@ -2,14 +2,33 @@
 // the smallest input that shows them and kept as named tests.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <vector>
+
 #include "nvis/geometry/line_space.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/polytope/minimal_polytope.hpp"
 
 namespace {
 
 using nvis::Exact;
 using nvis::Filtered;
 using nvis::HPoint;
+using nvis::Point;
+
+// minimal_polytope/n4, nvis-fuzz --seed 1 --dim 4 --case 28: two
+// tetrahedra of small dyadic points sharing the vertex (2, 1, -2, 2), a
+// boundary pair whose cone is not pointed (two pointed pieces).
+const std::vector<Point<4>> kSharedVertexA{{2, 1, -2, 2}, {-1, 3, -7, -4}, {-1, 1, -1, 2}, {7, 0, 7, 5}};
+const std::vector<Point<4>> kSharedVertexB{{1.25, 1.5, -3.25, 0.5}, {2, 1, -2, 2}, {9, -0.25, 9, 5.75}, {-7, 2, 8, -4}};
+
+template <class K>
+std::vector<nvis::ExactVector<10>> sorted_vertices(const nvis::LineCone<K, 4>& c) {
+  std::vector<nvis::ExactVector<10>> v;
+  for (const auto& x : c.vertices()) v.push_back(K::exact(x));
+  std::sort(v.begin(), v.end());
+  return v;
+}
 
 }  // namespace
 
@@ -32,4 +51,34 @@ TEST_CASE("fuzz regression: Filtered::add is the sum Exact::add makes") {
   REQUIRE(Exact::sign_dot<3>(eh, es) == nvis::Sign::Zero);
   CHECK(Filtered::sign_dot<3>(fh, fs) == nvis::Sign::Zero);
   CHECK(fs.exact() == es);
+}
+
+TEST_CASE("fuzz regression: shared-vertex tetrahedra, Filtered's minimal polytope is Exact's") {
+  const auto a = nvis::make_face<Exact, 4>(kSharedVertexA), b = nvis::make_face<Exact, 4>(kSharedVertexB);
+  const auto e = nvis::minimal_polytope<Exact, 4>(a, b);
+  const auto f = nvis::minimal_polytope<Filtered, 4>(a, b);
+  REQUIRE(e.configuration == nvis::Configuration::Boundary);
+  REQUIRE(f.configuration == e.configuration);
+  const auto ec = e.polytopes();
+  const auto fc = f.polytopes();
+  REQUIRE(ec.size() == 2);
+  REQUIRE(fc.size() == ec.size());
+  for (std::size_t i = 0; i < ec.size(); ++i) {
+    CHECK(ec[i].num_facets() == fc[i].num_facets());
+    CHECK(sorted_vertices<Exact>(ec[i]) == sorted_vertices<Filtered>(fc[i]));
+  }
+}
+
+// Open (docs/fuzzing.md): on the same input Double's minimal_polytope does
+// not return within minutes (it loops in pointed_pieces -> hull's double
+// description, cut_rays). Double may answer wrongly but must terminate.
+// Hidden until fixed; run it with `test_fuzz_regressions "[open]"`.
+TEST_CASE("fuzz regression: Double's minimal_polytope terminates on shared-vertex tetrahedra", "[.][open]") {
+  const auto a = nvis::make_face<Exact, 4>(kSharedVertexA), b = nvis::make_face<Exact, 4>(kSharedVertexB);
+  try {
+    const auto d = nvis::minimal_polytope<nvis::Double, 4>(a, b);
+    CHECK(d.polytopes().size() <= 64);
+  } catch (const nvis::Error&) {
+    SUCCEED("an error is an answer");
+  }
 }
