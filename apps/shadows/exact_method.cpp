@@ -1,13 +1,109 @@
 #include "shadows/exact_method.hpp"
 
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <thread>
+
 #include "nvis/kernels/error.hpp"
+#include "nvis/kernels/kernels.hpp"
+#include "nvis/scene/hash.hpp"
+#include "shadows/exact_visibility.hpp"
+#include "shadows/progress.hpp"
 
 namespace nvis::shadows {
 
-ExactMethod make_exact_method(const scene::Scene&, const ExactOptions&) {
-  throw Error("shadows.exact_unavailable",
-              "--method exact is not available yet: it needs the exact from-point visibility query of issue 5 "
-              "(visible_region), which is not implemented; use --method sampled");
+namespace {
+
+// Every pair on `threads` threads, taking pairs one at a time from a shared
+// counter (their costs differ by orders of magnitude). The first error
+// stops the others and is rethrown.
+template <class K>
+void build_all(const ExactVisibility<K>& vis, int threads) {
+  const std::size_t count = vis.pairs();
+  Progress progress("exact precomputation", count, "pairs");
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto work = [&] {
+    for (std::size_t i; !failed && (i = next++) < count;) {
+      try {
+        vis.build(i);
+      } catch (...) {
+        const std::lock_guard lock(error_mutex);
+        if (!failed.exchange(true)) error = std::current_exception();
+      }
+      progress.advance();
+    }
+  };
+  const int t = threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int k = 0; k < t; ++k) pool.emplace_back(work);
+  for (auto& th : pool) th.join();
+  progress.finish();
+  if (error) std::rethrow_exception(error);
+}
+
+template <class K>
+CacheKey cache_key(const scene::Scene& s) {
+  return {scene::geometry_hash(s), K::certified, std::uint32_t(s.lights.size()), std::uint32_t(s.faces.size())};
+}
+
+template <class K>
+bool load(ExactVisibility<K>& vis, const scene::Scene& s, const std::string& path) {
+  if (path.empty() || !std::filesystem::exists(path)) return false;
+  const auto entries = read_cache(path, cache_key<K>(s));
+  if (!entries) {
+    std::fprintf(stderr, "exact: %s is for another scene or kernel; rebuilding it\n", path.c_str());
+    return false;
+  }
+  for (std::size_t i = 0; i < entries->size(); ++i) {
+    try {
+      vis.adopt(i, (*entries)[i].kind, (*entries)[i].data);
+    } catch (const Error& e) {
+      throw Error("shadows.cache_damaged", path + ": pair " + std::to_string(i) + ": " + e.what() +
+                                               "; delete the file to rebuild");
+    }
+  }
+  return true;
+}
+
+template <class K>
+void save(const ExactVisibility<K>& vis, const scene::Scene& s, const std::string& path) {
+  std::vector<CacheEntry> entries(vis.pairs());
+  for (std::size_t i = 0; i < entries.size(); ++i) entries[i].kind = vis.stored(i, entries[i].data);
+  write_cache(path, cache_key<K>(s), entries);
+}
+
+template <class K>
+ExactMethod make(const scene::Scene& s, const ExactOptions& o) {
+  auto vis = std::make_unique<ExactVisibility<K>>(s);
+  ExactMethod m;
+  m.from_cache = load(*vis, s, o.cache);
+  // --precompute visible builds each pair when the render first needs it.
+  if (!m.from_cache && o.precompute == "all") {
+    const auto start = std::chrono::steady_clock::now();
+    build_all(*vis, o.threads);
+    m.precompute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!o.cache.empty()) save(*vis, s, o.cache);
+  }
+  m.bsp_inner_nodes = vis->counts().inner_nodes;
+  m.counter = vis.get();
+  m.visibility = std::move(vis);
+  return m;
+}
+
+}  // namespace
+
+ExactMethod make_exact_method(const scene::Scene& scene, const ExactOptions& options) {
+  if (options.precompute != "all" && options.precompute != "visible")
+    throw Error("shadows.precompute", "--precompute must be all or visible, not '" + options.precompute + "'");
+  if (options.kernel == "filtered") return make<Filtered>(scene, options);
+  if (options.kernel == "exact") return make<Exact>(scene, options);
+  if (options.kernel == "double") return make<Double>(scene, options);
+  throw Error("shadows.kernel", "--kernel must be filtered, exact or double, not '" + options.kernel + "'");
 }
 
 }  // namespace nvis::shadows

@@ -1,14 +1,15 @@
 #pragma once
 // The plug for the exact method (issue 5's line-space visibility): build
 // whatever the method needs for a scene, and return it as a
-// LightVisibility. exact_method.cpp holds the implementation; until the
-// from-point query exists it throws Error("shadows.exact_unavailable").
+// LightVisibility. exact_method.cpp holds the implementation
+// (exact_visibility.hpp: one line-space structure per light/receiver pair).
 #include <cstddef>
 #include <memory>
 #include <string>
 
 #include "nvis/scene/light_visibility.hpp"
 #include "nvis/scene/scene.hpp"
+#include "shadows/exact_counts.hpp"
 #include "shadows/render.hpp"
 
 namespace nvis::shadows {
@@ -26,6 +27,7 @@ struct ExactMethod {
   double precompute_seconds = 0;    // 0 when loaded from the cache
   std::size_t bsp_inner_nodes = 0;  // over all (light, receiver) trees
   bool from_cache = false;
+  const ExactCounter* counter = nullptr;  // into *visibility: counts after lazy builds
 };
 
 ExactMethod make_exact_method(const scene::Scene& scene, const ExactOptions& options);

@@ -72,6 +72,7 @@ struct Context {
   Cost primary;
   std::optional<Image> reference;
   std::vector<ImageResult> results;
+  const ExactMethod* exact = nullptr;
 };
 
 RenderOptions render_options(const ShadowsOptions& o, std::uint64_t seed) {
@@ -151,6 +152,21 @@ void render_exact(Context& c, const ExactMethod& m) {
   record(c, std::move(r), image);
 }
 
+// The seed paper's Fig. 3 counts, read after the render: with
+// --precompute visible the pairs are built while it runs.
+nlohmann::json exact_json(const ExactMethod& m) {
+  const ExactCounts k = m.counter->counts();
+  std::fprintf(stderr, "exact: %zu of %zu pairs built, %zu BSPs, %zu inner nodes, %.2f thread-seconds of building\n",
+               k.built, k.pairs, k.structures, k.inner_nodes, k.build_seconds);
+  return {{"pairs", k.pairs},
+          {"pairs_built", k.built},
+          {"structures", k.structures},
+          {"bsp_inner_nodes", k.inner_nodes},
+          {"build_thread_seconds", k.build_seconds},
+          {"precompute_seconds", m.precompute_seconds},
+          {"from_cache", m.from_cache}};
+}
+
 void write_results(const Context& c) {
   nlohmann::json rows = nlohmann::json::array();
   std::printf("%-22s %6s %9s %9s %12s %9s  %s\n", "image", "spp", "wall [s]", "CPU [s]", "RMSE", "PSNR [dB]", "file");
@@ -164,7 +180,7 @@ void write_results(const Context& c) {
                     {"file", r.file}});
     if (r.rmse >= 0) rows.back()["rmse"] = r.rmse, rows.back()["psnr"] = r.psnr;
   }
-  const nlohmann::json doc{{"scene", c.scene.source},
+  nlohmann::json doc{{"scene", c.scene.source},
                            {"polygons", c.scene.faces.size()},
                            {"width", c.scene.camera.width},
                            {"height", c.scene.camera.height},
@@ -173,6 +189,7 @@ void write_results(const Context& c) {
                            {"peak_rss_mib", peak_rss_mib()},
                            {"reference_spp", c.reference ? c.o.reference_spp : 0},
                            {"images", rows}};
+  if (c.exact) doc["exact"] = exact_json(*c.exact);
   const fs::path file = fs::path(c.o.out) / "results.json";
   std::ofstream(file) << doc.dump(2) << "\n";
   std::printf("peak memory %.0f MiB; results: %s\n", peak_rss_mib(), file.c_str());
@@ -189,12 +206,13 @@ int run_shadows(const ShadowsOptions& o) {
   Frame frame;
   const Cost primary = measure([&] { frame = trace_primary(s, *rays, render_options(o, o.seed)); });
   std::fprintf(stderr, "Embree BVH %.3f s, primary rays %.3f s\n", build, primary.wall);
-  Context c{o, s, *rays, frame, primary, std::nullopt, {}};
+  Context c{o, s, *rays, frame, primary, std::nullopt, {}, nullptr};
   // The exact method is built first, so that it fails before the long renders.
   std::optional<ExactMethod> exact;
   if (o.method != "sampled") exact = build_exact(c);
   if (o.reference_spp > 0) make_reference(c);
   if (exact) render_exact(c, *exact);
+  if (exact) c.exact = &*exact;
   if (o.method != "exact") render_sampled(c);
   write_results(c);
   return 0;
