@@ -1,5 +1,7 @@
 #include "query/command.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -23,8 +25,12 @@ void add_query_command(CLI::App& app) {
     // Answers are flushed one by one, so stdio synchronisation buys nothing.
     std::ios::sync_with_stdio(false);
     std::cin.tie(nullptr);
-    if (!query::serve(std::cin, std::cout, kernels.at(*kernel_name)))
-      throw CLI::RuntimeError("nvis query: reading or writing failed", 1);
+    if (!query::serve(std::cin, std::cout, kernels.at(*kernel_name))) {
+      // CLI11 exits quietly on RuntimeError, so the reason is told here.
+      std::cerr << "nvis query: reading standard input or writing standard output failed: " << std::strerror(errno)
+                << '\n';
+      throw CLI::RuntimeError(1);
+    }
   });
 }
 

@@ -58,7 +58,8 @@ std::vector<std::string> split_lines(const std::string& text) {
 
 }  // namespace
 
-RunResult run_nvis(const std::vector<std::string>& args, const std::string& input) {
+RunResult run_nvis(const std::vector<std::string>& args, const std::string& input,
+                   const std::optional<std::string>& output_path) {
   char dir_template[] = "/tmp/nvis_cli_test_XXXXXX";
   if (!mkdtemp(dir_template)) throw std::runtime_error("cannot make a temporary directory");
   const std::string dir = dir_template, in = dir + "/in", out = dir + "/out", err = dir + "/err";
@@ -66,7 +67,7 @@ RunResult run_nvis(const std::vector<std::string>& args, const std::string& inpu
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, in.c_str(), O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_addopen(&actions, 1, output_path.value_or(out).c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   const pid_t pid = spawn(args, actions);
   posix_spawn_file_actions_destroy(&actions);

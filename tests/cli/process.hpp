@@ -15,8 +15,10 @@ struct RunResult {
   std::string errors;
 };
 
-// Runs NVIS_PROGRAM with `args`, `input` on its standard input.
-RunResult run_nvis(const std::vector<std::string>& args, const std::string& input);
+// Runs NVIS_PROGRAM with `args`, `input` on its standard input; its standard
+// output goes to `output_path` instead of RunResult::output when given.
+RunResult run_nvis(const std::vector<std::string>& args, const std::string& input,
+                   const std::optional<std::string>& output_path = std::nullopt);
 
 // The output lines of `nvis query args...` for the input lines.
 std::vector<std::string> query_lines(const std::vector<std::string>& lines, const std::vector<std::string>& args = {});

@@ -114,7 +114,7 @@ TEST_CASE("numbers are read as the nearest double") {
 
 TEST_CASE("id is echoed unchanged, whatever JSON value it is") {
   const json query = side_query({0, 0}, {1, 0}, {{0, 1}});
-  for (const json id : {json(7), json(-0.1), json("a b"), json(nullptr), json::parse(R"({"k":[1,{"x":true}]})"),
+  for (const json& id : {json(7), json(-0.1), json("a b"), json(nullptr), json::parse(R"({"k":[1,{"x":true}]})"),
                         json::parse("[1,2,3]"), json(18446744073709551615ull)}) {
     json q = query;
     q["id"] = id;

@@ -14,10 +14,40 @@ using namespace nvis_test;
 
 namespace {
 
-// Exact sign +1 (checked with rational arithmetic: the determinant is about
-// 2.5e-17); the double evaluation says -1.
-const json near_collinear = side_query({0.8474337369372327, 1.2120048293330188},
-                                       {0.763774618976614, 1.0923550554728585}, {{0.2550690257394217, 0.36480125528958585}});
+// A side query on which the double and exact kernels disagree, so that the
+// kernel actually used can be observed. It is searched for among
+// near-collinear triples (points of y = a x rounded to doubles) rather than
+// written down, since it depends on how Double evaluates the determinant.
+struct Witness {
+  json query;
+  int exact_sign, double_sign;
+};
+
+Witness kernel_witness() {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> slope(0.1, 10), abscissa(0, 1);
+  std::vector<json> candidates;
+  for (int i = 0; i < 300; ++i) {
+    const double a = slope(random);
+    auto point = [&] {
+      const double x = abscissa(random);
+      return Coords{x, a * x};
+    };
+    candidates.push_back(side_query(point(), point(), {point()}));
+  }
+  std::vector<std::string> lines;
+  for (const auto& c : candidates)
+    for (const char* kernel : {"exact", "double"}) lines.push_back(with_kernel(c, kernel).dump());
+  const auto answers = query_lines(lines);
+  REQUIRE(answers.size() == lines.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const json exact = json::parse(answers[2 * i]), dbl = json::parse(answers[2 * i + 1]);
+    if (exact.contains("sign") && dbl.contains("sign") && exact["sign"] != dbl["sign"])
+      return {candidates[i], exact["sign"].get<int>(), dbl["sign"].get<int>()};
+  }
+  FAIL("no near-collinear query on which double and exact disagree: cannot observe the kernel");
+  return {};
+}
 
 int sign_with(const std::vector<std::string>& args, const json& query) {
   return json::parse(query_lines({query.dump()}, args).at(0)).at("sign").get<int>();
@@ -77,15 +107,17 @@ std::vector<json> random_queries(std::size_t n, std::size_t per_kind) {
 }  // namespace
 
 TEST_CASE("the default kernel is filtered, --kernel sets it, a query's kernel overrides both") {
-  CHECK(sign_with({}, near_collinear) == 1);
-  CHECK(sign_with({"--kernel", "exact"}, near_collinear) == 1);
-  CHECK(sign_with({"--kernel", "double"}, near_collinear) == -1);
-  CHECK(sign_with({"--kernel", "double"}, with_kernel(near_collinear, "filtered")) == 1);
-  CHECK(sign_with({"--kernel", "exact"}, with_kernel(near_collinear, "double")) == -1);
+  const Witness w = kernel_witness();
+  INFO(w.query.dump());
+  CHECK(sign_with({}, w.query) == w.exact_sign);
+  CHECK(sign_with({"--kernel", "exact"}, w.query) == w.exact_sign);
+  CHECK(sign_with({"--kernel", "double"}, w.query) == w.double_sign);
+  CHECK(sign_with({"--kernel", "double"}, with_kernel(w.query, "filtered")) == w.exact_sign);
+  CHECK(sign_with({"--kernel", "exact"}, with_kernel(w.query, "double")) == w.double_sign);
 }
 
 TEST_CASE("an unknown --kernel is refused before any input is read") {
-  const RunResult r = run_nvis({"query", "--kernel", "mpfr"}, near_collinear.dump() + "\n");
+  const RunResult r = run_nvis({"query", "--kernel", "mpfr"}, side_query({0, 0}, {1, 0}, {{0, 1}}).dump() + "\n");
   CHECK(r.exit_code != 0);
   CHECK(r.output.empty());
   CHECK(r.errors.find("--kernel") != std::string::npos);

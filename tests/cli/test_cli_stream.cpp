@@ -33,6 +33,12 @@ TEST_CASE("a last line without a newline is answered") {
   CHECK(r.output == "{\"sign\":1}\n");
 }
 
+TEST_CASE("nvis query exits non-zero when it cannot write its answers") {
+  const RunResult r = run_nvis({"query"}, side_query({0, 0}, {1, 0}, {{0, 1}}).dump() + "\n", "/dev/full");
+  CHECK(r.exit_code != 0);
+  CHECK_FALSE(r.errors.empty());
+}
+
 TEST_CASE("nvis --help and --version") {
   const RunResult help = run_nvis({"--help"}, "");
   CHECK(help.exit_code == 0);
