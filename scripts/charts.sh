@@ -36,6 +36,11 @@ awk -F, 'NR > 1 {
 }' "$docs/bit-growth.csv" > "$tmp/bits.dat"
 gnuplot -e "dat='$tmp/bits.dat'; out='$docs/bit-growth.svg'" "$root/scripts/bit-growth.gp"
 
+if [ ! -f "$docs/stability.csv" ]; then
+  echo "no $docs/stability.csv: run with --run first"
+  exit 0
+fi
+
 # failure rate per test, kernel and scale, over all n: one block per test,
 # columns k and one rate (%) per kernel.
 kernels="double mpfr106 mpfr212 filtered exact"

@@ -1,7 +1,8 @@
 #pragma once
 // Split chains of the stability sweep: a chain recorded with Filtered is
 // replayed by a kernel; every intermediate polytope (both parts of every
-// split) goes through nvis::validate with that kernel's own predicates, and
+// split) goes through nvis::validate with that kernel's own predicates
+// (valid_cone), and
 // the followed part is compared with Exact's replay (same vertices, facets,
 // incidences and edges). An nvis::Error (or any exception) from a floating
 // kernel ends the chain as failed.
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <exception>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "nvis/polytope/validate.hpp"
@@ -32,10 +34,30 @@ bool same_combinatorics(const A& a, const B& b) {
          a.edges() == b.edges();
 }
 
+// Certified kernels must pass the whole validator. A floating kernel's cut
+// vertex is (h.r1) r2 - (h.r2) r1 rounded, so h . v is almost never exactly
+// 0 and "vertex is not on facet" would fail every chain at its first split;
+// for them the structure is judged instead: every other check of the
+// validator (non-incident vertices strictly inside, at least D-1 facets per
+// vertex and vertices per facet, edges equal to the adjacency test's) and,
+// for D <= 6, Euler-Poincare and the diamond property of the derived
+// lattice.
+template <std::size_t D, class K>
+bool valid_cone(const Cone<D, K>& c) {
+  if (K::certified) return validate(c, D <= 6).ok();
+  ValidationReport r = validate(c, false);
+  for (const auto& p : r.problems)
+    if (p.find("is not on facet") == std::string::npos) return false;
+  if (D > 6) return true;
+  ValidationReport lattice;
+  detail::check_lattice(face_lattice(c), D - 1, lattice);
+  return lattice.ok();
+}
+
 template <std::size_t D, class K>
 bool valid_parts(const SplitResult<D, K>& r) {
   for (const auto* part : {&r.positive, &r.negative})
-    if (*part && !validate(**part).ok()) return false;
+    if (*part && !valid_cone(**part)) return false;
   return true;
 }
 
@@ -57,7 +79,7 @@ void replay_steps(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& 
                   const std::vector<LineCone<Exact, n>>& ref, ChainOutcome& out, std::size_t& step) {
   using Clock = std::chrono::steady_clock;
   std::optional<LineCone<K, n>> cur = bench::minimal_cone<K, n>(faces);
-  if (!validate(*cur).ok()) out.failed_at = 0;
+  if (!valid_cone(*cur)) out.failed_at = 0;
   if (!same_combinatorics(*cur, ref[0])) out.mismatch_at = 0;
   for (step = 1; step <= spec.size(); ++step) {
     const auto h = flat_vec<K, n>(spec[step - 1].flat, 1);
