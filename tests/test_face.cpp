@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <gmpxx.h>
 
+#include <cmath>
 #include <random>
 
 #include "nvis/geometry/stabs.hpp"
@@ -157,4 +158,20 @@ TEST_CASE("faces built at extreme magnitudes agree between Filtered and Exact") 
     REQUIRE(stabs<Exact, 3>(r, t, fe) == Stab::Boundary);
     REQUIRE(stabs<Filtered, 3>(r, t, ff) == Stab::Boundary);
   }
+}
+
+TEST_CASE("a face with more points than the facet search can afford is refused, not left to hang") {
+  std::vector<Point<5>> pts;
+  for (int i = 0; i < 200; ++i) pts.push_back({double(i), double(i * i % 7), double(i % 3), double(i % 5), 0});
+  try {
+    make_face<Filtered, 5>(pts);
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.rule() == "face.too_many_points");
+    CHECK(std::string(e.what()).find("at most") != std::string::npos);
+  }
+  // A 64-gon in the 3-space is fine.
+  std::vector<Point<3>> ring;
+  for (int i = 0; i < 64; ++i) ring.push_back({std::cos(i * 0.09817477042468103), std::sin(i * 0.09817477042468103), 1});
+  CHECK(make_face<Filtered, 3>(ring).vertices.size() >= 3);
 }

@@ -88,6 +88,15 @@ Sign in_plane_side(const std::array<HPoint<n>, n - 1>& r, const HPoint<n>& x, co
   return orientation<K, n + 1>(rows);
 }
 
+inline constexpr double max_face_work = 2e7;
+
+// The largest point count whose facet search stays within max_face_work.
+inline std::size_t max_face_points(std::size_t n) {
+  std::size_t k = n;
+  while (static_cast<double>(binomial(k + 1, n - 1)) * static_cast<double>(k + 1) <= max_face_work) ++k;
+  return k;
+}
+
 // Visit every k-subset of {0..m-1} in lexicographic order.
 template <class F>
 void for_each_subset(std::size_t m, std::size_t k, F&& f) {
@@ -114,6 +123,12 @@ Face<n> make_face(const std::vector<Point<n>>& input) {
     throw Error("face.too_few_points", "a face of the " + std::to_string(n) + "-space needs at least " +
                                            std::to_string(n) + " distinct points, got " +
                                            std::to_string(pts.size()));
+  // The facets are found among all (n-1)-subsets, each checked against every
+  // point: refuse inputs whose cost would make a query hang.
+  if (static_cast<double>(binomial(pts.size(), n - 1)) * static_cast<double>(pts.size()) > detail::max_face_work)
+    throw Error("face.too_many_points", "a face of the " + std::to_string(n) + "-space may have at most " +
+                                            std::to_string(detail::max_face_points(n)) + " distinct points, got " +
+                                            std::to_string(pts.size()));
   Face<n> face;
   std::size_t rank = 1;
   face.span[0] = homogeneous<n>(pts[0]);
