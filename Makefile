@@ -13,10 +13,12 @@ deps:
 	@scripts/install-deps.sh
 
 build: deps
+	@mkdir -p build
 	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
 	@cmake --build $(RELEASE) -j$(JOBS)
 
 asan: deps
+	@mkdir -p build
 	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
 	@cmake --build $(ASAN) -j$(JOBS)
 
