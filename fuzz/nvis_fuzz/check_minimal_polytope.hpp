@@ -40,10 +40,13 @@ PolytopeOutcome<K, n> build_minimal_polytope(const Face<n>& a, const Face<n>& b)
   }
 }
 
-// Lattices are derived only for cones small enough that doing so is cheap.
+// Lattices are derived only for cones small enough that doing so is cheap:
+// a 9-polytope (D = 10) of 24 vertices took fuzz_polytopes over 30 s under
+// the sanitizers, so D = 10 gets a smaller bound.
 template <std::size_t D, class K>
 bool lattice_is_cheap(const Cone<D, K>& c) {
-  return D <= 10 && c.num_vertices() <= 24 && c.num_facets() <= 40;
+  if (D <= 6) return c.num_vertices() <= 24 && c.num_facets() <= 40;
+  return D <= 10 && c.num_vertices() <= 14 && c.num_facets() <= 20;
 }
 
 template <std::size_t n>
