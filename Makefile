@@ -12,9 +12,13 @@ all: build
 deps:
 	@scripts/install-deps.sh
 
+# BENCH=ON also builds the benchmarks (make bench); the test and demo builds
+# leave them out, which keeps make test well inside its time budget.
+BENCH ?= OFF
+
 build: deps
 	@mkdir -p build
-	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
+	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DNVIS_BUILD_BENCH=$(BENCH) > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
 	@cmake --build $(RELEASE) -j$(JOBS)
 
 asan: deps
@@ -34,7 +38,8 @@ test: test-release test-asan
 demo: build
 	@scripts/demo.sh $(RELEASE)
 
-bench: build
+bench: deps
+	@$(MAKE) build BENCH=ON
 	@scripts/bench.sh $(RELEASE)
 
 clean:
