@@ -10,7 +10,9 @@
 // with every sign >= 0 (crossing H_O towards g) or every sign <= 0 (the other
 // way): both classes are subtracted, which matters when H_O separates parts
 // of A from parts of B. An occluder whose O' has no relative interior (it
-// misses the wedge, or lies in H_A or H_B) blocks nothing and is culled.
+// misses the wedge, or lies in H_A or H_B) blocks nothing and is culled, and
+// so is one whose O' lies on the closed outer side of a facet of
+// conv(A u B), the convex set holding every segment from A to B.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -78,7 +80,11 @@ std::optional<Blocker<K, n>> make_blocker(const Shaft<K, n>& shaft, const ShaftP
   const HVec<K, n> wb = detail::oriented<K, n + 1>(shaft.hb, piece.sigma_b);
   const auto verts = vertex_vecs<K, n>(O);
   const auto in_a = detail::clip_points<K, n>(verts, wa);
-  if (cull && (!in_a || !detail::clip_points<K, n>(*in_a, wb))) return std::nullopt;
+  const auto in_ab = in_a ? detail::clip_points<K, n>(*in_a, wb) : std::nullopt;
+  if (cull && !in_ab) return std::nullopt;
+  if (cull)
+    for (const auto& f : shaft.hull)
+      if (!sides_of<K, n + 1>(f, *in_ab).positive) return std::nullopt;  // O' outside conv(A u B)
   Blocker<K, n> out;
   const HPoint<n> g = O.off_plane;
   for (std::size_t k = 0; k < O.boundary.size(); ++k) {

@@ -29,6 +29,10 @@ struct Shaft {
   Configuration configuration = Configuration::Regular;
   std::vector<ShaftPiece<K, n>> pieces;
   std::vector<std::size_t> cones_in_pair;
+  // Inward facet covectors of conv(A u B), which holds every segment from
+  // A to B: an occluder on the closed outer side of one of them meets the
+  // segments only on their boundary (blocker.hpp culls it).
+  std::vector<HVec<K, n>> hull;
 };
 
 namespace detail {
@@ -45,7 +49,10 @@ int strict_side(const HVec<K, n>& h, const std::vector<HVec<K, n>>& pts) {
 template <class K, std::size_t n>
 Shaft<K, n> make_shaft(const Face<n>& A, const Face<n>& B) {
   const FacePair<K, n> p = classify<K, n>(A, B);
-  Shaft<K, n> s{A, B, p.ha, p.hb, p.configuration, {}, {}};
+  Shaft<K, n> s{A, B, p.ha, p.hb, p.configuration, {}, {}, {}};
+  std::vector<HVec<K, n>> ab = p.a;
+  ab.insert(ab.end(), p.b.begin(), p.b.end());
+  s.hull = Cone<n + 1, K>::hull(ab).facets();
   std::size_t pair = 0;
   for (const auto& [a, b] : regular_pairs<K, n>(A, B, p)) {
     std::vector<LineCone<K, n>> cones;
