@@ -57,6 +57,7 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
     std::call_once(slot.once, [&] {
       if (kind == PairKind::Structure) install(slot, deserialize_visibility<K, 3>(data, false));
       slot.kind = kind;
+      ++built_;
     });
   }
 
