@@ -1,6 +1,6 @@
 // `nvis shadows` end to end on a small copy of the Cornell box: the sampled
 // method writes its images and results, the reference is reused from its
-// cache, and the exact method says that it is not available yet.
+// cache, and --method both adds the exact image.
 #include <catch2/catch.hpp>
 #include <unistd.h>
 
@@ -59,19 +59,22 @@ TEST_CASE("nvis shadows --method sampled writes images, differences and results"
   fs::remove_all(dir);
 }
 
-TEST_CASE("nvis shadows --method exact says it is not available yet") {
-  const fs::path dir = fs::temp_directory_path() / ("nvis_test_shading_exact_" + std::to_string(getpid()));
+TEST_CASE("nvis shadows --method both adds the exact image and its difference") {
+  const fs::path dir = fs::temp_directory_path() / ("nvis_test_shading_both_" + std::to_string(getpid()));
+  fs::remove_all(dir);
   nvis::shadows::ShadowsOptions o;
   o.scene_file = small_cornell(dir).string();
   o.out = (dir / "out").string();
-  o.method = "exact";
-  o.reference_spp = 0;
-  try {
-    nvis::shadows::run_shadows(o);
-    FAIL("the exact method ran");
-  } catch (const nvis::Error& e) {
-    CHECK(e.rule() == "shadows.exact_unavailable");
-    CHECK(std::string(e.what()).find("not available yet") != std::string::npos);
-  }
+  o.method = "both";
+  o.spp = {16};
+  o.reference_spp = 256;
+  o.threads = 2;
+  REQUIRE(nvis::shadows::run_shadows(o) == 0);
+  for (const char* f : {"exact.png", "diff_exact.png", "sampled_16spp.png"}) CHECK(fs::exists(fs::path(o.out) / f));
+  nlohmann::json results;
+  std::ifstream(fs::path(o.out) / "results.json") >> results;
+  REQUIRE(results["images"].size() == 2);
+  CHECK(results["images"][0]["name"] == "exact");
+  CHECK(double(results["images"][0]["rmse"]) >= 0);
   fs::remove_all(dir);
 }

@@ -19,6 +19,25 @@ void check_device(RTCDevice device, const char* what) {
   if (e != RTC_ERROR_NONE) throw Error("embree", std::string("Embree failed to ") + what + " (error " + std::to_string(int(e)) + ")");
 }
 
+// The point of the convex face p nearest to x (x in p's plane): x itself
+// when inside, else the nearest point of the nearest edge.
+Vec3 clamp_to_face(const scene::Polygon& p, const Vec3& n, const Vec3& x) {
+  bool inside = true;
+  for (std::size_t i = 0; i < p.size() && inside; ++i)
+    inside = scene::dot(scene::cross(p[(i + 1) % p.size()] - p[i], x - p[i]), n) >= 0;
+  if (inside) return x;
+  Vec3 best = p[0];
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3 a = p[i], e = p[(i + 1) % p.size()] - a;
+    const double t = std::clamp(scene::dot(x - a, e) / scene::dot(e, e), 0.0, 1.0);
+    const Vec3 q = a + t * e;
+    const double d = scene::dot(x - q, x - q);
+    if (d < best_d) best_d = d, best = q;
+  }
+  return best;
+}
+
 }  // namespace
 
 RayScene::RayScene(const scene::Scene& scene) : scene_(scene) {
@@ -88,7 +107,10 @@ SurfaceHit RayScene::intersect(const Vec3& o, const Vec3& d) const {
   const Vec3& p0 = scene_.faces[std::size_t(hit.face)].vertices[0];
   const double dn = scene::dot(d, n);
   const double s = dn != 0 ? scene::dot(p0 - o, n) / dn : double(rh.ray.tfar);
-  hit.x = o + s * d;
+  // Embree's single-precision test may pick a face whose exact plane the
+  // ray meets just outside it (at a crease, behind the neighbour face):
+  // keep the shading point on the face, or shadow rays start behind walls.
+  hit.x = clamp_to_face(scene_.faces[std::size_t(hit.face)].vertices, n, o + s * d);
   hit.n = dn > 0 ? -n : n;
   return hit;
 }
