@@ -55,7 +55,7 @@ for t in $tests; do
     for (i = 1; i <= n; ++i) for (j = i + 1; j <= n; ++j) if (order[j] < order[i]) { x = order[i]; order[i] = order[j]; order[j] = x }
     for (i = 1; i <= n; ++i) {
       printf "%d", order[i]
-      for (j = 1; j <= nk; ++j) { c = cases[order[i] "," kn[j]]; printf " %g", c > 0 ? 100 * fail[order[i] "," kn[j]] / c : 0 }
+      for (j = 1; j <= nk; ++j) { c = cases[order[i] "," kn[j]]; printf " %g", (c > 0 ? 100 * fail[order[i] "," kn[j]] / c : 0) }
       printf "\n"
     }
   }' "$docs/stability.csv" > "$tmp/fail-$t.dat"

@@ -16,6 +16,6 @@ kernels = "double mpfr106 mpfr212 filtered exact"
 do for [t=1:5] {
   set title word(labels, t)
   plot for [k=1:5] sprintf("%s/speed-%s-%s.dat", dir, word(tests, t), word(kernels, k)) using 1:2 with points pt 7 ps 1 lc k title word(kernels, k), \
-       for [k=1:5] sprintf("%s/speed-%s-%s.dat", dir, word(tests, t), word(kernels, k)) using 1:2:3 with labels offset 0.8,0.5 font ",8" tc lc k notitle
+       for [k=1:5] sprintf("%s/speed-%s-%s.dat", dir, word(tests, t), word(kernels, k)) using 1:2:3 with labels offset 0.8,0.5 font ",8" tc lt k notitle
 }
 unset multiplot
