@@ -122,7 +122,7 @@ bool RayScene::occluded(const Vec3& a, const Vec3& b) const {
   const Vec3 d = b - a;
   ray.org_x = float(a[0]), ray.org_y = float(a[1]), ray.org_z = float(a[2]);
   ray.dir_x = float(d[0]), ray.dir_y = float(d[1]), ray.dir_z = float(d[2]);
-  ray.tnear = 0;
+  ray.tnear = float(offset_ / std::max(scene::norm(d), offset_));
   ray.tfar = 1.0f - 1e-4f;
   ray.mask = ~0u;
   rtcOccluded1(rtc_, &context, &ray);
@@ -143,7 +143,9 @@ void RayScene::occluded_packet(const Vec3& a, const Vec3* targets, int count, bo
     const Vec3 d = i < count ? targets[i] - a : Vec3{0, 0, 1};
     rays.org_x[i] = float(a[0]), rays.org_y[i] = float(a[1]), rays.org_z[i] = float(a[2]);
     rays.dir_x[i] = float(d[0]), rays.dir_y[i] = float(d[1]), rays.dir_z[i] = float(d[2]);
-    rays.tnear[i] = 0;
+    // Skip what lies within offset() of the origin: a shading point on a
+    // crease sits exactly on the neighbouring face, which must not block.
+    rays.tnear[i] = float(offset_ / std::max(scene::norm(d), offset_));
     rays.tfar[i] = 1.0f - 1e-4f;
     rays.mask[i] = ~0u;
     rays.time[i] = 0;

@@ -25,9 +25,9 @@ class RayScene {
   RayScene& operator=(const RayScene&) = delete;
 
   SurfaceHit intersect(const scene::Vec3& origin, const scene::Vec3& direction) const;
-  // Is anything hit on the segment from a to b, less its last 1e-4 (so
-  // geometry the light rests on does not count)? Lift a off its face by
-  // offset() first.
+  // Is anything hit on the segment from a to b, less its first offset()
+  // (a point on a crease lies on the neighbouring face) and its last 1e-4
+  // (geometry the light rests on)? Lift a off its face by offset() first.
   bool occluded(const scene::Vec3& a, const scene::Vec3& b) const;
   // The same for up to 8 segments from one origin, as one Embree packet
   // (shadow rays of one pixel are coherent): blocked[i] for targets[i].
