@@ -19,6 +19,9 @@
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/kernels/mpfr.hpp"
 
+#include <boost/multiprecision/cpp_int.hpp>
+#include <gmpxx.h>
+
 #ifdef NVIS_HAVE_EIGEN3
 #include <CGAL/Epick_d.h>
 #endif
@@ -75,6 +78,39 @@ void bm_side_epick(benchmark::State& state, InputClass c) {
 }
 #endif
 
+// The exact number types on the same polynomial (the unrolled determinant
+// of differences), on the integer-grid degenerate rows, where an exact
+// evaluation is what a filtered kernel ends up paying; cpp_int and mpz
+// need integer inputs, which these are.
+template <class T, std::size_t n>
+void bm_det_type(benchmark::State& state) {
+  const auto& cases = bench::side_cases<n>(InputClass::Degenerate);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& s = cases[i];
+    std::array<HPoint<n>, n + 1> rows;
+    rows[0] = s.p;
+    rows[1] = s.q;
+    for (std::size_t j = 0; j + 1 < n; ++j) rows[j + 2] = s.flat.points[j];
+    benchmark::DoNotOptimize(determinant<T, n + 1>(rows));
+    i = (i + 1) & (num_cases - 1);
+  }
+}
+
+template <std::size_t n>
+void register_det_types() {
+  namespace mp = boost::multiprecision;
+  const std::string g = "det_type/n=" + std::to_string(n) + "/degenerate/";
+  benchmark::RegisterBenchmark((g + "double").c_str(), bm_det_type<double, n>)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark((g + "mpzf").c_str(), bm_det_type<CGAL::Mpzf, n>)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark((g + "mpz").c_str(), bm_det_type<mpz_class, n>)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark((g + "mpq").c_str(), bm_det_type<mpq_class, n>)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark((g + "cpp_int").c_str(), bm_det_type<mp::cpp_int, n>)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark((g + "cpp_rational").c_str(), bm_det_type<mp::cpp_rational, n>)
+      ->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark((g + "residues4").c_str(), bm_det_type<Residues<4>, n>)->Unit(benchmark::kNanosecond);
+}
+
 template <class K, std::size_t n>
 std::size_t side_disagreements(InputClass c) {
   std::size_t wrong = 0;
@@ -129,6 +165,7 @@ void for_dimensions(std::index_sequence<n...>) {
   std::printf("sign disagreements with Exact on %zu cases per class (counted, not asserted)\n", num_cases);
   for (InputClass c : gen::all_classes) (report_signs<n + 2>(c), ...);
   (register_dimension<n + 2>(), ...);
+  (register_det_types<n + 2>(), ...);
 }
 
 // Our own flag: --ratio_csv=PATH writes the ratio table as CSV.
@@ -157,7 +194,10 @@ int main(int argc, char** argv) {
   for_dimensions(std::make_index_sequence<4>{});
   const auto colour = isatty(fileno(stdout)) ? benchmark::ConsoleReporter::OO_Defaults
                                              : benchmark::ConsoleReporter::OO_Tabular;
-  nvis::bench::RatioReporter reporter(colour, {"double", "filtered", "exact", "mpfr106", "mpfr212", "epick_d"}, "double",
+  nvis::bench::RatioReporter reporter(colour,
+                                      {"double", "filtered", "exact", "mpfr106", "mpfr212", "epick_d", "mpzf", "mpz",
+                                       "mpq", "cpp_int", "cpp_rational", "residues4"},
+                                      "double",
                                       "filtered", "epick_d", csv);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();

@@ -61,11 +61,11 @@ class RatioReporter : public benchmark::ConsoleReporter {
     return it == times_.end() ? nullptr : &it->second;
   }
 
+  // One line per group: each present column's time and its ratio to the
+  // baseline, then the focus/anchor ratio when both are there.
   void print_table() const {
     std::FILE* out = stdout;
-    std::fprintf(out, "\nCPU ns per call (median), and in brackets the ratio to %s in this run\n%-26s", baseline_.c_str(), "group");
-    for (const auto& c : columns_) std::fprintf(out, " %18s", c.c_str());
-    std::fprintf(out, " %18s\n", (focus_ + "/" + anchor_).c_str());
+    std::fprintf(out, "\nCPU ns per call (median), and in brackets the ratio to %s in this run\n", baseline_.c_str());
     std::ofstream csv;
     if (!csv_path_.empty()) {
       csv.open(csv_path_);
@@ -76,20 +76,15 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const double* base = find(g + "/" + baseline_);
       for (const auto& c : columns_) {
         const double* t = find(g + "/" + c);
-        if (t == nullptr) {
-          std::fprintf(out, " %18s", "-");
-          continue;
-        }
+        if (t == nullptr) continue;
         const double ratio = base != nullptr ? *t / *base : 0;
-        std::fprintf(out, " %10.1f (%5.1f)", *t, ratio);
+        std::fprintf(out, " %s %.1f (%.1f)", c.c_str(), *t, ratio);
         if (csv.is_open()) csv << g << "," << c << "," << *t << "," << ratio << "\n";
       }
       const double* f = find(g + "/" + focus_);
       const double* a = find(g + "/" + anchor_);
-      if (f != nullptr && a != nullptr)
-        std::fprintf(out, " %18.2f\n", *f / *a);
-      else
-        std::fprintf(out, " %18s\n", "-");
+      if (f != nullptr && a != nullptr) std::fprintf(out, "  %s/%s %.2f", focus_.c_str(), anchor_.c_str(), *f / *a);
+      std::fprintf(out, "\n");
     }
   }
 };

@@ -120,6 +120,7 @@ template <std::size_t N>
 Sign column_filter(const std::array<std::array<double, N>, N>& rows) {
   constexpr std::size_t M = N - 1;
   std::array<double, M> col{};
+  std::array<std::array<double, M>, M> d;
   bool safe = true;  // branch-free: the test is on every input
   auto ok = [](double a) { return (a <= 0x1p120) & ((a >= 0x1p-120) | (a == 0)); };
   for (std::size_t j = 0; j < M; ++j) {
@@ -130,6 +131,7 @@ Sign column_filter(const std::array<std::array<double, N>, N>& rows) {
       safe &= ok(a);
       const double s = a + a0;
       col[j] = s > col[j] ? s : col[j];
+      d[i - 1][j] = rows[i][j] - rows[0][j];
     }
   }
   if (!safe) return Sign::Zero;
@@ -137,7 +139,8 @@ Sign column_filter(const std::array<std::array<double, N>, N>& rows) {
   for (std::size_t j = 0; j < M; ++j) perm *= col[j] * static_cast<double>(j + 1);
   constexpr int depth = static_cast<int>(M * (M + 1) / 2);
   const double bound = PermDouble::bound_factor(depth) * perm * (1 + 0x1p-40);
-  const double det = determinant<double, N>(rows);
+  // determinant<double, N>'s value, from the differences already made.
+  const double det = M % 2 == 0 ? unrolled_determinant<double, M>(d) : -unrolled_determinant<double, M>(d);
   if (det > bound) return Sign::Positive;
   if (det < -bound) return Sign::Negative;
   return Sign::Zero;
