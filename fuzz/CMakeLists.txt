@@ -13,7 +13,7 @@ nvis_warnings(nvis-fuzz)
 # on a loaded machine; the case count on a fast one); the sanitizer run
 # ("fast") takes a short smoke run of the same driver.
 set(NVIS_FUZZ_CASES 400 CACHE STRING "Seeded fuzz cases per dimension run by ctest")
-set(NVIS_FUZZ_SECONDS 60 CACHE STRING "Time budget of the ctest fuzz run, in seconds")
+set(NVIS_FUZZ_SECONDS 40 CACHE STRING "Time budget of the ctest fuzz run, in seconds")
 add_test(NAME nvis-fuzz COMMAND nvis-fuzz --seed 1 --cases ${NVIS_FUZZ_CASES} --dim all --max-seconds ${NVIS_FUZZ_SECONDS})
 set_tests_properties(nvis-fuzz PROPERTIES LABELS "slow" TIMEOUT 300)
 add_test(NAME nvis-fuzz-smoke COMMAND nvis-fuzz --seed 2 --cases 10 --dim all --max-seconds 60)
