@@ -38,6 +38,8 @@ struct FilteredVec {
   std::shared_ptr<const LazyExact<D>> ex;
 
   const ExactVector<D>& exact() const { return ex->get(); }
+  // The tighter of the two enclosures: the exact value's once it is known.
+  const std::array<Interval, D>& best() const { return ex->evaluated() ? ex->tight() : iv; }
 };
 
 // How many signs each stage decided; for benchmarks and the fuzz reports.
@@ -104,8 +106,7 @@ struct Filtered {
   template <std::size_t D>
   static Vec<D> from_exact(ExactVector<D> e) {
     Vec<D> v;
-    for (std::size_t i = 0; i < D; ++i) v.iv[i] = to_interval(e[i]);
-    v.iv = scaled_iv<D>(v.iv, e);
+    v.iv = enclosure<D>(e);
     v.ex = std::make_shared<const LazyExact<D>>(std::move(e));
     return v;
   }
@@ -117,7 +118,7 @@ struct Filtered {
     Vec<DOut> out;
     {
       RoundingGuard guard;
-      out.iv = normalized_iv<DOut>(f(As<Interval>{}, in.iv...));
+      out.iv = normalized_iv<DOut>(f(As<Interval>{}, in.best()...));
     }
     out.ex = std::make_shared<const LazyExact<DOut>>(std::function<ExactVector<DOut>()>([f, ex = std::make_tuple(in.ex...)] {
       return std::apply(
@@ -130,7 +131,7 @@ struct Filtered {
   static Sign sign_apply(F f, const Vec<Ds>&... in) {
     {
       RoundingGuard guard;
-      const IntervalSign s = interval_sign(f(As<Interval>{}, in.iv...));
+      const IntervalSign s = interval_sign(f(As<Interval>{}, in.best()...));
       if (s.certain) {
         ++filter_stats().interval_hits;
         return s.sign;
@@ -144,7 +145,7 @@ struct Filtered {
   static Sign sign_dot(const Vec<D>& a, const Vec<D>& b) {
     {
       RoundingGuard guard;
-      const IntervalSign s = interval_sign(dot_iv<D>(a.iv, b.iv));
+      const IntervalSign s = interval_sign(dot_iv<D>(a.best(), b.best()));
       if (s.certain) {
         ++filter_stats().interval_hits;
         return s.sign;
@@ -159,10 +160,11 @@ struct Filtered {
     Vec<D> out;
     {
       RoundingGuard guard;
-      const Interval c1 = dot_iv<D>(h.iv, r1.iv);
-      const Interval c2 = dot_iv<D>(h.iv, r2.iv);
+      const auto &hi = h.best(), &a = r1.best(), &b = r2.best();
+      const Interval c1 = dot_iv<D>(hi, a);
+      const Interval c2 = dot_iv<D>(hi, b);
       std::array<Interval, D> w;
-      for (std::size_t i = 0; i < D; ++i) w[i] = c1 * r2.iv[i] - c2 * r1.iv[i];
+      for (std::size_t i = 0; i < D; ++i) w[i] = c1 * b[i] - c2 * a[i];
       out.iv = normalized_iv<D>(w);
     }
     auto hp = h.ex, p1 = r1.ex, p2 = r2.ex;
@@ -184,7 +186,7 @@ struct Filtered {
   template <std::size_t D>
   static Vec<D> negate(const Vec<D>& a) {
     Vec<D> out;
-    for (std::size_t i = 0; i < D; ++i) out.iv[i] = -a.iv[i];
+    for (std::size_t i = 0; i < D; ++i) out.iv[i] = -a.best()[i];
     auto pa = a.ex;
     out.ex = std::make_shared<const LazyExact<D>>(
         std::function<ExactVector<D>()>([pa] { return Exact::negate<D>(pa->get()); }));
@@ -216,15 +218,6 @@ struct Filtered {
     return s.sign;
   }
 
-  // mpz_get_d truncates toward zero, so z lies between d and the next
-  // double away from zero.
-  static Interval to_interval(const mpz_class& z) {
-    const double d = z.get_d();
-    if (mpz_cmp_d(z.get_mpz_t(), d) == 0) return Interval(d);
-    const double e = std::nextafter(d, d < 0 || sgn(z) < 0 ? -HUGE_VAL : HUGE_VAL);
-    return Interval(std::fmin(d, e), std::fmax(d, e));
-  }
-
   template <std::size_t D>
   static Interval dot_iv(const std::array<Interval, D>& a, const std::array<Interval, D>& b) {
     Interval s = 0;
@@ -245,21 +238,6 @@ struct Filtered {
     const double s = std::ldexp(1.0, -e);
     for (auto& x : v) x = x * s;
     return v;
-  }
-
-  // Intervals of a big exact vector: scale the integers down first so that
-  // their conversion does not overflow.
-  template <std::size_t D>
-  static std::array<Interval, D> scaled_iv(std::array<Interval, D> v, const ExactVector<D>& e) {
-    const long shift = static_cast<long>(bit_length<D>(e)) - 900;
-    if (shift <= 0) return normalized_iv<D>(v);
-    for (std::size_t i = 0; i < D; ++i) {
-      mpz_class lo = e[i], hi = e[i];
-      mpz_fdiv_q_2exp(lo.get_mpz_t(), lo.get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
-      mpz_cdiv_q_2exp(hi.get_mpz_t(), hi.get_mpz_t(), static_cast<mp_bitcnt_t>(shift));
-      v[i] = Interval(to_interval(lo).inf(), to_interval(hi).sup());
-    }
-    return normalized_iv<D>(v);
   }
 };
 

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <mutex>
 
+#include "nvis/kernels/exact_enclosure.hpp"
 #include "nvis/kernels/exact_vector.hpp"
 
 namespace nvis {
@@ -17,12 +18,13 @@ template <std::size_t D>
 class LazyExact {
  public:
   explicit LazyExact(std::function<ExactVector<D>()> recipe) : recipe_(std::move(recipe)) {}
-  explicit LazyExact(ExactVector<D> value) : value_(std::move(value)), ready_(true) {}
+  explicit LazyExact(ExactVector<D> value) : value_(std::move(value)), tight_(enclosure<D>(value_)), ready_(true) {}
 
   const ExactVector<D>& get() const {
     if (!ready_) {
       std::call_once(once_, [this] {
         value_ = recipe_();
+        tight_ = enclosure<D>(value_);
         recipe_ = nullptr;
         ready_ = true;
       });
@@ -32,10 +34,14 @@ class LazyExact {
 
   bool evaluated() const { return ready_; }
 
+  // The tight enclosure of the exact value; only once evaluated().
+  const std::array<Interval, D>& tight() const { return tight_; }
+
  private:
   mutable std::once_flag once_;
   mutable std::function<ExactVector<D>()> recipe_;
   mutable ExactVector<D> value_;
+  mutable std::array<Interval, D> tight_;
   mutable std::atomic<bool> ready_{false};
 };
 

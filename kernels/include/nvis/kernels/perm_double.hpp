@@ -27,21 +27,22 @@ struct PermDouble {
   double v = 0;  // the value, rounded
   double p = 0;  // the permanent, rounded
   int d = 0;     // depth: roundings any input has gone through
+  int deg = 0;   // degree: input factors in a monomial
 
   PermDouble() = default;
   PermDouble(double x)  // NOLINT: implicit by design, like a double
-      : v(x), p(perm_safe_input(x) ? std::fabs(x) : std::numeric_limits<double>::infinity()), d(0) {}
-  PermDouble(double v_, double p_, int d_) : v(v_), p(p_), d(d_) {}
+      : v(x), p(perm_safe_input(x) ? std::fabs(x) : std::numeric_limits<double>::infinity()), d(0), deg(1) {}
+  PermDouble(double v_, double p_, int d_, int deg_) : v(v_), p(p_), d(d_), deg(deg_) {}
 
   friend PermDouble operator+(const PermDouble& a, const PermDouble& b) {
-    return {a.v + b.v, a.p + b.p, std::max(a.d, b.d) + 1};
+    return {a.v + b.v, a.p + b.p, std::max(a.d, b.d) + 1, std::max(a.deg, b.deg)};
   }
   friend PermDouble operator-(const PermDouble& a, const PermDouble& b) {
-    return {a.v - b.v, a.p + b.p, std::max(a.d, b.d) + 1};
+    return {a.v - b.v, a.p + b.p, std::max(a.d, b.d) + 1, std::max(a.deg, b.deg)};
   }
-  friend PermDouble operator-(const PermDouble& a) { return {-a.v, a.p, a.d}; }
+  friend PermDouble operator-(const PermDouble& a) { return {-a.v, a.p, a.d, a.deg}; }
   friend PermDouble operator*(const PermDouble& a, const PermDouble& b) {
-    return {a.v * b.v, a.p * b.p, std::max(a.d, b.d) + 1};
+    return {a.v * b.v, a.p * b.p, std::max(a.d, b.d) + 1, a.deg + b.deg};
   }
   PermDouble& operator+=(const PermDouble& b) { return *this = *this + b; }
   PermDouble& operator-=(const PermDouble& b) { return *this = *this - b; }
