@@ -61,6 +61,7 @@ struct PermDouble {
   }
 
   double error_bound() const {
+    if (deg > 8) return std::numeric_limits<double>::infinity();  // outside the proven range
     static constexpr auto table = [] {
       std::array<double, 64> t{};
       for (int i = 0; i < 64; ++i) t[static_cast<std::size_t>(i)] = bound_factor(i);
