@@ -5,8 +5,12 @@
 // current cone by the constraint's hyperplane, keeping the positive part,
 // with the same combinatorial adjacency test as the Bajaj-Pascucci split.
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "nvis/kernels/error.hpp"
 
 #include "nvis/kernels/sign.hpp"
 #include "nvis/polytope/adjacency.hpp"
@@ -34,6 +38,8 @@ class DoubleDescription {
   void add(const Vec& g, std::size_t k) {
     if (!cut_lineality(g, k)) cut_rays(g, k);
     processed_.insert(k);
+    ++count_;
+    check_ray_count();
   }
 
   std::size_t lineality_dimension() const { return lineality_.size(); }
@@ -93,10 +99,40 @@ class DoubleDescription {
     tight_ = std::move(tight);
   }
 
+  // The rays are the facets of the cone spanned by the k constraints so far,
+  // a cone of dimension D - l (l: the lineality left), which the Upper Bound
+  // Theorem bounds (McMullen 1970). A certified kernel
+  // never exceeds the bound; an unsound one (Double) can, with inconsistent
+  // signs, grow the ray set without end, so it is stopped with an error
+  // instead of hanging (tests/test_fuzz_regressions.cpp).
+  void check_ray_count() const {
+    if constexpr (!K::certified) {
+      const std::size_t d = lineality_.size() < D ? D - lineality_.size() - 1 : 0;
+      if (static_cast<double>(rays_.size()) > 4 * upper_bound(count_, d) + 64)
+        throw Error("cone.inconsistent", "the kernel's signs are inconsistent: the double description produced " +
+                                             std::to_string(rays_.size()) + " rays, more than a cone of " +
+                                             std::to_string(count_) + " generators can have");
+    }
+  }
+
+  // The largest number of facets of a d-polytope with m vertices.
+  static double upper_bound(std::size_t m, std::size_t d) {
+    const auto choose = [](double a, double b) {
+      if (b < 0 || a < b) return 0.0;
+      double r = 1;
+      for (double i = 1; i <= b; ++i) r = r * (a - b + i) / i;
+      return r;
+    };
+    const double md = static_cast<double>(m), h = std::floor(static_cast<double>(d) / 2),
+                 c = std::ceil(static_cast<double>(d) / 2);
+    return choose(md - c, h) + choose(md - h - 1, c - 1);
+  }
+
   std::vector<Vec> lineality_;
   std::vector<Vec> rays_;
   std::vector<IndexSet> tight_;
   IndexSet processed_;
+  std::size_t count_ = 0;
 };
 
 }  // namespace nvis
