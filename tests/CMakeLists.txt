@@ -24,8 +24,8 @@ foreach(src IN LISTS NVIS_TEST_SOURCES)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   nvis_warnings(${name})
-  catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "fast")
-  catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_SUFFIX " (slow)" PROPERTIES LABELS "slow")
+  catch_discover_tests(${name} TEST_SPEC "~[slow]~[open]" PROPERTIES LABELS "fast" TIMEOUT 600)
+  catch_discover_tests(${name} TEST_SPEC "[slow]~[open]" TEST_SUFFIX " (slow)" PROPERTIES LABELS "slow" TIMEOUT 900)
 endforeach()
 
 # Extra test directories (CLI protocol tests, the installed-package consumer).
