@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "nvis/geometry/line_space.hpp"
@@ -81,4 +82,19 @@ TEST_CASE("fuzz regression: Double's minimal_polytope terminates on shared-verte
   } catch (const nvis::Error&) {
     SUCCEED("an error is an answer");
   }
+}
+
+// The ASan/UBSan (Debug) run of nvis-fuzz tripped CGAL's assertion that an
+// interval is multiplied by a finite double: normalizing a vector whose
+// largest coordinate is subnormal computed the factor 2^-e = +inf.
+TEST_CASE("fuzz regression: Filtered vectors with subnormal coordinates normalize to finite intervals") {
+  const auto v = nvis::Filtered::make_vec<3>([](auto tag) {
+    using T = typename decltype(tag)::type;
+    return std::array<T, 3>{T(0x1p-1070), T(-0x1p-1072), T(0)};
+  });
+  for (const auto& x : v.iv) {
+    CHECK(std::isfinite(x.inf()));
+    CHECK(std::isfinite(x.sup()));
+  }
+  CHECK(nvis::Filtered::sign_dot(v, v) == nvis::Sign::Positive);
 }

@@ -15,6 +15,7 @@
 // an interval approximation and a lazily computed exact value (lazy_exact.hpp);
 // every sign is decided on the intervals when they exclude zero and on the
 // exact values otherwise. The design and its reasons are in docs/kernels.md.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -235,8 +236,13 @@ struct Filtered {
     if (!(m > 0) || !std::isfinite(m)) return v;
     int e = 0;
     std::frexp(m, &e);
-    const double s = std::ldexp(1.0, -e);
-    for (auto& x : v) x = x * s;
+    // 2^-e itself overflows when m is subnormal: scale in finite steps.
+    while (e != 0) {
+      const int step = std::clamp(-e, -1000, 1000);
+      const double s = std::ldexp(1.0, step);
+      for (auto& x : v) x = x * s;
+      e += step;
+    }
     return v;
   }
 };
