@@ -16,8 +16,12 @@ set(NVIS_FUZZ_CASES 400 CACHE STRING "Seeded fuzz cases per dimension run by cte
 set(NVIS_FUZZ_SECONDS 40 CACHE STRING "Time budget of the ctest fuzz run, in seconds")
 add_test(NAME nvis-fuzz COMMAND nvis-fuzz --seed 1 --cases ${NVIS_FUZZ_CASES} --dim all --max-seconds ${NVIS_FUZZ_SECONDS})
 set_tests_properties(nvis-fuzz PROPERTIES LABELS "slow" TIMEOUT 300)
-add_test(NAME nvis-fuzz-smoke COMMAND nvis-fuzz --seed 2 --cases 10 --dim all --max-seconds 60)
-set_tests_properties(nvis-fuzz-smoke PROPERTIES LABELS "fast" TIMEOUT 300)
+# Under the sanitizers a single n = 4 or 5 polytope case can take minutes,
+# longer than the time budget that is checked between cases, so the smoke
+# run keeps to n = 2 and 3; the Release run above covers all four.
+add_test(NAME nvis-fuzz-smoke-2 COMMAND nvis-fuzz --seed 2 --cases 10 --dim 2 --max-seconds 30)
+add_test(NAME nvis-fuzz-smoke-3 COMMAND nvis-fuzz --seed 2 --cases 4 --dim 3 --max-seconds 30)
+set_tests_properties(nvis-fuzz-smoke-2 nvis-fuzz-smoke-3 PROPERTIES LABELS "fast" TIMEOUT 300)
 
 option(NVIS_LIBFUZZER "Build the libFuzzer targets (needs clang)" OFF)
 if(NVIS_LIBFUZZER)
