@@ -23,13 +23,13 @@ constexpr std::size_t max_id_depth = 1000;
 
 std::size_t nesting_depth(const json& value) {
   std::size_t deepest = 0;
-  std::vector<std::pair<const json*, std::size_t>> todo{{&value, 1}};
-  while (!todo.empty()) {
-    const auto [v, depth] = todo.back();
-    todo.pop_back();
+  std::vector<std::pair<const json*, std::size_t>> pending{{&value, 1}};
+  while (!pending.empty()) {
+    const auto [v, depth] = pending.back();
+    pending.pop_back();
     deepest = std::max(deepest, depth);
     if (v->is_structured())
-      for (const auto& child : *v) todo.emplace_back(&child, depth + 1);
+      for (const auto& child : *v) pending.emplace_back(&child, depth + 1);
   }
   return deepest;
 }

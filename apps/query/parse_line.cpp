@@ -79,13 +79,13 @@ ParsedLine parse_line(const std::string& line) {
 }
 
 bool is_as_sent(const nlohmann::json& value) {
-  std::vector<const nlohmann::json*> todo{&value};
-  while (!todo.empty()) {
-    const nlohmann::json* v = todo.back();
-    todo.pop_back();
+  std::vector<const nlohmann::json*> pending{&value};
+  while (!pending.empty()) {
+    const nlohmann::json* v = pending.back();
+    pending.pop_back();
     if (v->is_string() && v->get_ref<const std::string&>() == out_of_range_marker) return false;
     if (v->is_structured())
-      for (const auto& child : *v) todo.push_back(&child);
+      for (const auto& child : *v) pending.push_back(&child);
   }
   return true;
 }
