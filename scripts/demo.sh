@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# The demo `make demo` runs: nvis query on the bundled examples/queries.jsonl,
-# answers in out/demo/answers.jsonl. Usage: scripts/demo.sh BUILD_DIR
+# The demo `make demo` runs: the project's main job, exact soft shadows
+# against stratified shadow-ray sampling (issue 6, the seed paper's
+# Sect. 5.2), on the bundled default scene; then a short tour of
+# `nvis query` on examples/queries.jsonl. Usage: scripts/demo.sh BUILD_DIR
+#   NVIS_DEMO_SCENE  scene file (default scenes/default.json)
+#   NVIS_DEMO_SPP    samples per pixel of the sampled image (default 256)
+# The 4096-spp reference and the visibility precomputation are cached in
+# out/demo/, so a second run only renders.
 set -euo pipefail
 
 if [ $# -ne 1 ]; then
@@ -14,13 +20,34 @@ if [ ! -x "$nvis" ]; then
   echo "demo: $nvis not found; build first (make build)" >&2
   exit 1
 fi
+scene="${NVIS_DEMO_SCENE:-$root/scenes/default.json}"
+spp="${NVIS_DEMO_SPP:-256}"
 
 out="$root/out/demo"
 mkdir -p "$out"
+echo "demo: exact soft shadows of $scene against ${spp}-spp sampling (first run: precomputation and a 4096-spp reference)"
+"$nvis" shadows "$scene" --out "$out" --method both --spp "$spp" --reference 4096
+
+table="$out/table.md"
+jq -r --arg s "$(basename "$scene" .json)" --arg spp "$spp" '
+  (.images[] | select(.name == "exact")) as $e
+  | (.images[] | select(.name == "sampled_\($spp)spp")) as $m
+  | "| scene | polygons | BSP inner nodes | precomputation [s] | exact render [s] | \($spp) spp [s] | RMSE exact | RMSE \($spp) spp | peak memory [MiB] |",
+    "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+    "| \($s) | \(.polygons) | \(.exact.bsp_inner_nodes) | \(.exact.precompute_seconds * 100 | round / 100)"
+    + (if .exact.from_cache then " (cached)" else "" end)
+    + " | \($e.seconds * 100 | round / 100) | \($m.seconds * 100 | round / 100)"
+    + " | \($e.rmse * 1e6 | round / 1e6) | \($m.rmse * 1e6 | round / 1e6) | \(.peak_rss_mib | round) |"' \
+  "$out/results.json" > "$table"
+cat "$table"
+echo "demo: exact image        $out/exact.png"
+echo "demo: ${spp}-spp image   $out/sampled_${spp}spp.png"
+echo "demo: difference images  $out/diff_exact.png, $out/diff_sampled_${spp}spp.png (against the reference)"
+echo "demo: reference image    $out/reference_4096spp.png"
+echo "demo: table              $table (all figures: $out/results.json)"
+
 input="$root/examples/queries.jsonl"
 "$nvis" query < "$input" > "$out/answers.jsonl"
-
 queries=$(wc -l < "$input")
 errors=$(grep -c '"error"' "$out/answers.jsonl" || true)
-echo "demo: answered $queries queries of examples/queries.jsonl ($errors of them deliberate errors)"
-echo "demo: answers written to $out/answers.jsonl"
+echo "demo: nvis query answered $queries queries of examples/queries.jsonl ($errors of them deliberate errors): $out/answers.jsonl"

@@ -13,7 +13,7 @@ packages=(
   libppl-dev libcdd-dev
   libeigen3-dev
   clang-14 libclang-rt-14-dev
-  gnuplot-nox
+  gnuplot-nox jq
 )
 
 missing=()
