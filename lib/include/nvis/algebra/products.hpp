@@ -16,50 +16,50 @@ struct ProductTerm {
   signed char s;
 };
 
-// The nonzero terms e_i (x) e_j = s e_k of the exterior product of grades
-// GA and GB.
-template <std::size_t N, std::size_t GA, std::size_t GB>
-constexpr auto wedge_table() {
+// Which pairs of basis blades a product keeps, and the blade it gives.
+// Exterior: disjoint blades join (a | b). Left contraction a _| b: a must
+// lie in b, leaving b minus a (b & ~a). The sign is the reordering sign.
+struct WedgeRule {
+  static constexpr bool keeps(BladeMask a, BladeMask b) { return (a & b) == 0; }
+  static constexpr BladeMask result(BladeMask a, BladeMask b) { return a | b; }
+};
+struct ContractionRule {
+  static constexpr bool keeps(BladeMask a, BladeMask b) { return (a & b) == a; }
+  static constexpr BladeMask result(BladeMask a, BladeMask b) { return b & ~a; }
+};
+
+// The nonzero terms e_i (op) e_j = s e_k of a product of grades GA and GB
+// whose result has grade GR.
+template <std::size_t N, std::size_t GA, std::size_t GB, std::size_t GR, class Rule>
+constexpr auto product_table() {
   constexpr auto ma = blade_masks<N, GA>();
   constexpr auto mb = blade_masks<N, GB>();
   constexpr std::size_t count = [] {
     std::size_t c = 0;
     for (auto a : blade_masks<N, GA>())
       for (auto b : blade_masks<N, GB>())
-        if ((a & b) == 0) ++c;
+        if (Rule::keeps(a, b)) ++c;
     return c;
   }();
   std::array<ProductTerm, count> t{};
   std::size_t c = 0;
   for (std::size_t i = 0; i < ma.size(); ++i)
     for (std::size_t j = 0; j < mb.size(); ++j)
-      if ((ma[i] & mb[j]) == 0)
+      if (Rule::keeps(ma[i], mb[j]))
         t[c++] = {static_cast<unsigned short>(i), static_cast<unsigned short>(j),
-                  static_cast<unsigned short>(blade_index<N, GA + GB>(ma[i] | mb[j])),
+                  static_cast<unsigned short>(blade_index<N, GR>(Rule::result(ma[i], mb[j]))),
                   static_cast<signed char>(reorder_sign(ma[i], mb[j]))};
   return t;
 }
 
 template <std::size_t N, std::size_t GA, std::size_t GB>
+constexpr auto wedge_table() {
+  return product_table<N, GA, GB, GA + GB, WedgeRule>();
+}
+
+template <std::size_t N, std::size_t GA, std::size_t GB>
 constexpr auto contraction_table() {
-  constexpr auto ma = blade_masks<N, GA>();
-  constexpr auto mb = blade_masks<N, GB>();
-  constexpr std::size_t count = [] {
-    std::size_t c = 0;
-    for (auto a : blade_masks<N, GA>())
-      for (auto b : blade_masks<N, GB>())
-        if ((a & b) == a) ++c;
-    return c;
-  }();
-  std::array<ProductTerm, count> t{};
-  std::size_t c = 0;
-  for (std::size_t i = 0; i < ma.size(); ++i)
-    for (std::size_t j = 0; j < mb.size(); ++j)
-      if ((ma[i] & mb[j]) == ma[i])
-        t[c++] = {static_cast<unsigned short>(i), static_cast<unsigned short>(j),
-                  static_cast<unsigned short>(blade_index<N, GB - GA>(mb[j] & ~ma[i])),
-                  static_cast<signed char>(reorder_sign(ma[i], mb[j]))};
-  return t;
+  return product_table<N, GA, GB, GB - GA, ContractionRule>();
 }
 
 }  // namespace detail
