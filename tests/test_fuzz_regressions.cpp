@@ -70,17 +70,19 @@ TEST_CASE("fuzz regression: shared-vertex tetrahedra, Filtered's minimal polytop
   }
 }
 
-// Open (docs/fuzzing.md): on the same input Double's minimal_polytope does
-// not return within minutes (it loops in pointed_pieces -> hull's double
-// description, cut_rays). Double may answer wrongly but must terminate.
-// Hidden until fixed; run it with `test_fuzz_regressions "[open]"`.
-TEST_CASE("fuzz regression: Double's minimal_polytope terminates on shared-vertex tetrahedra", "[.][open]") {
+// On the same input Double's minimal_polytope did not return within minutes:
+// its cone of the generators had 88 facets (Exact: 9), and pointed_pieces
+// intersected those with the fan half-spaces by a double description, whose
+// rays Double's inconsistent signs grew to tens of thousands. The parts are
+// now hulls of the projected generators and the fan rays. Double may answer
+// wrongly but must terminate quickly.
+TEST_CASE("fuzz regression: Double's minimal_polytope terminates on shared-vertex tetrahedra") {
   const auto a = nvis::make_face<Exact, 4>(kSharedVertexA), b = nvis::make_face<Exact, 4>(kSharedVertexB);
   try {
     const auto d = nvis::minimal_polytope<nvis::Double, 4>(a, b);
     CHECK(d.polytopes().size() <= 64);
-  } catch (const nvis::Error&) {
-    SUCCEED("an error is an answer");
+  } catch (const nvis::Error& e) {
+    CHECK(!e.rule().empty());
   }
 }
 

@@ -6,14 +6,16 @@
 // lineality space) and is no polytope of the oriented projective line space.
 // A generator in L is recognized exactly: it lies on every facet of C (every
 // extreme ray of the dual cone, whose orthogonal complement is L), and such
-// generators span L. With a basis g_1..g_k of L taken among them, y_i(x) =
-// g_i . x maps L onto R^k; the k + 1 cones of the fan of a simplex (rays e_1,
-// ..., e_k, -(e_1 + ... + e_k)) are pointed and cover R^k, so the parts of C
-// where y(x) lies in one of them are pointed, full-dimensional, and cover C.
+// generators span L. With a basis b_1..b_k of L taken among them, the k + 1
+// cones of the simplex fan with rays b_1, ..., b_k, -(b_1 + ... + b_k) are
+// pointed and cover L; C is C' + L with C' the orthogonal projection of C onto
+// the complement of L, a pointed cone, so the cones C' + (fan cone j) are
+// pointed, full-dimensional, inside C, and cover it.
 #include <cstddef>
 #include <vector>
 
 #include "nvis/kernels/error.hpp"
+#include "nvis/kernels/sign.hpp"
 #include "nvis/polytope/cone.hpp"
 #include "nvis/polytope/double_description.hpp"
 
@@ -60,29 +62,58 @@ std::vector<typename K::template Vec<D>> basis_of(const std::vector<typename K::
   return out;
 }
 
-// The constraints y(x) in fan cone j: y >= 0 for j = k; otherwise y_j <= 0
-// and y_i >= y_j for every i != j (y_j is the least coordinate).
-template <std::size_t D, class K>
-std::vector<typename K::template Vec<D>> fan_constraints(const std::vector<typename K::template Vec<D>>& g,
-                                                         std::size_t j) {
-  if (j == g.size()) return g;
-  std::vector<typename K::template Vec<D>> out{K::negate(g[j])};
-  for (std::size_t i = 0; i < g.size(); ++i)
-    if (i != j) out.push_back(K::add(g[i], K::negate(g[j])));
-  return out;
-}
-
 // The pointed cone {x : c . x >= 0 for every constraint c}.
 template <std::size_t D, class K>
 Cone<D, K> cone_of_constraints(const std::vector<typename K::template Vec<D>>& cs) {
   DoubleDescription<D, K> dd;
   for (std::size_t k = 0; k < cs.size(); ++k) dd.add(cs[k], k);
-  if (dd.lineality_dimension() > 0) throw Error("cone.not_pointed", "a part of the fan still contains a line");
+  if (dd.lineality_dimension() > 0)
+    throw Error("cone.not_pointed", "the constraints leave a line in the cone");
   return Cone<D, K>::hull(dd.rays());
 }
 
+// The part of x orthogonal to the mutually orthogonal vectors `ortho`:
+// combine(o, o, x) = (o . o) x - (o . x) o removes x's component along o
+// (a positive multiple of x minus its projection; no division).
+template <std::size_t D, class K>
+typename K::template Vec<D> orthogonal_part(const std::vector<typename K::template Vec<D>>& ortho,
+                                            typename K::template Vec<D> x) {
+  for (const auto& o : ortho)
+    if (K::sign_dot(o, x) != Sign::Zero) x = K::combine(o, o, x);
+  return x;
+}
+
+// Gram-Schmidt without division: mutually orthogonal vectors spanning the
+// span of the basis `b`.
+template <std::size_t D, class K>
+std::vector<typename K::template Vec<D>> orthogonal_basis(const std::vector<typename K::template Vec<D>>& b) {
+  std::vector<typename K::template Vec<D>> out;
+  for (const auto& v : b) out.push_back(orthogonal_part<D, K>(out, v));
+  return out;
+}
+
+// The rays of fan cone j of the simplex fan with rays b[0..k-1] and
+// -(b[0] + ... + b[k-1]): for j < k every ray but b[j], for j = k the basis.
+template <std::size_t D, class K>
+std::vector<typename K::template Vec<D>> fan_rays(const std::vector<typename K::template Vec<D>>& b,
+                                                  std::size_t j) {
+  if (j == b.size()) return b;
+  auto sum = b[0];
+  for (std::size_t i = 1; i < b.size(); ++i) sum = K::add(sum, b[i]);
+  std::vector<typename K::template Vec<D>> out{K::negate(sum)};
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (i != j) out.push_back(b[i]);
+  return out;
+}
+
 // Pointed cones whose union is cone(gens): cone(gens) itself when it is
-// pointed, otherwise its k + 1 fan parts, in the order of fan_constraints.
+// pointed, otherwise its k + 1 fan parts, negative side of b_1 first. The
+// cone is C + L with C its orthogonal projection onto the complement of L (a
+// pointed cone), so fan part j is C + fan cone j, spanned by the projected
+// generators and the fan's rays: a hull of at most |gens| + k generators.
+// (Intersecting the cone's facets with fan half-spaces instead, by a double
+// description of those constraints, let Double's inconsistent signs grow its
+// rays past any practical bound: tests/test_fuzz_regressions.cpp.)
 template <std::size_t D, class K>
 void pointed_pieces(const std::vector<typename K::template Vec<D>>& gens, std::vector<Cone<D, K>>& out) {
   // hull() reports a generator on every facet (the same exact criterion), so
@@ -94,13 +125,17 @@ void pointed_pieces(const std::vector<typename K::template Vec<D>>& gens, std::v
     if (e.rule() != "cone.not_pointed") throw;
   }
   const auto f = cone_facets<D, K>(gens);
-  if (f.lineality.empty()) throw Error("cone.not_pointed", "hull() and cone_facets() disagree on pointedness");
+  if (f.lineality.empty())
+    throw Error("cone.not_pointed", "hull() and cone_facets() disagree on pointedness");
   const auto basis = basis_of<D, K>(f.lineality);
+  const auto ortho = orthogonal_basis<D, K>(basis);
+  std::vector<typename K::template Vec<D>> projected;
+  for (const auto& g : gens) projected.push_back(orthogonal_part<D, K>(ortho, g));
   for (std::size_t j = 0; j <= basis.size(); ++j) {
-    auto cs = f.facets;
-    const auto extra = fan_constraints<D, K>(basis, j);
-    cs.insert(cs.end(), extra.begin(), extra.end());
-    out.push_back(cone_of_constraints<D, K>(cs));
+    auto part = projected;
+    const auto rays = fan_rays<D, K>(basis, j);
+    part.insert(part.end(), rays.begin(), rays.end());
+    out.push_back(Cone<D, K>::hull(part));
   }
 }
 
