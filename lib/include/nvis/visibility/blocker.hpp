@@ -70,9 +70,13 @@ typename K::template Vec<D> oriented(const typename K::template Vec<D>& v, int s
 
 }  // namespace detail
 
-// The blocker of O for one piece, or nullopt when O' is empty.
-// With cull off, an empty O' still gets its planes (for the node counts of
-// the plain construction).
+// The blocker of O for one piece, or nullopt when O' is empty. An empty O'
+// blocks nothing whatever the options: its planes, inserted, would label
+// occluded the lines through O itself, such as every line through an
+// occluder lying in H_A (found by nvis-fuzz, tests/test_fuzz_found_visibility.cpp).
+// With cull off, an O' outside conv(A u B) still gets its planes (for the
+// node counts of the plain construction); no line of the piece stabs its
+// relative interior, so they label no real line occluded.
 template <class K, std::size_t n>
 std::optional<Blocker<K, n>> make_blocker(const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece, const Face<n>& O,
                                           bool cull = true) {
@@ -81,7 +85,7 @@ std::optional<Blocker<K, n>> make_blocker(const Shaft<K, n>& shaft, const ShaftP
   const auto verts = vertex_vecs<K, n>(O);
   const auto in_a = detail::clip_points<K, n>(verts, wa);
   const auto in_ab = in_a ? detail::clip_points<K, n>(*in_a, wb) : std::nullopt;
-  if (cull && !in_ab) return std::nullopt;
+  if (!in_ab) return std::nullopt;
   if (cull)
     for (const auto& f : shaft.hull)
       if (!sides_of<K, n + 1>(f, *in_ab).positive) return std::nullopt;  // O' outside conv(A u B)
