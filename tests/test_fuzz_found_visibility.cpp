@@ -11,8 +11,8 @@ using namespace nvis;
 namespace {
 
 template <class K, std::size_t n>
-Visibility answer_with(const vis_test::Pts<n>& a, const vis_test::Pts<n>& b, const std::vector<vis_test::Pts<n>>& occ,
-                       BuildOptions o) {
+Visibility answer_with(const vis_test::Pts<n>& a, const vis_test::Pts<n>& b,
+                       const std::vector<vis_test::Pts<n>>& occ, BuildOptions o) {
   return visibility(build_visibility<K, n>(a, b, occ, o)).visibility;
 }
 
@@ -28,8 +28,8 @@ void coplanar_occluders_block_nothing() {
   const auto A = vis_test::slab_face<n>(0, 1, 0), B = vis_test::slab_face<n>(0, 1, 1);
   const auto in_a = vis_test::slab_face<n>(-1, 2, 0), in_b = vis_test::slab_face<n>(-1, 2, 1);
   for (const BuildOptions& o : all_options()) {
-    INFO("n = " << n << ", kernel " << K::name << ", cull " << o.cull << " skip_uncut " << o.skip_uncut << " prune "
-                << o.prune);
+    INFO("n = " << n << ", kernel " << K::name << ", cull " << o.cull << " skip_uncut " << o.skip_uncut
+                << " prune " << o.prune);
     CHECK(answer_with<K, n>(A, B, {A}, o) == Visibility::Full);
     CHECK(answer_with<K, n>(A, B, {in_a}, o) == Visibility::Full);
     CHECK(answer_with<K, n>(A, B, {in_b, B}, o) == Visibility::Full);

@@ -78,8 +78,8 @@ typename K::template Vec<D> oriented(const typename K::template Vec<D>& v, int s
 // node counts of the plain construction); no line of the piece stabs its
 // relative interior, so they label no real line occluded.
 template <class K, std::size_t n>
-std::optional<Blocker<K, n>> make_blocker(const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece, const Face<n>& O,
-                                          bool cull = true) {
+std::optional<Blocker<K, n>> make_blocker(const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece,
+                                          const Face<n>& O, bool cull = true) {
   const HVec<K, n> wa = detail::oriented<K, n + 1>(shaft.ha, piece.sigma_a);
   const HVec<K, n> wb = detail::oriented<K, n + 1>(shaft.hb, piece.sigma_b);
   const auto verts = vertex_vecs<K, n>(O);
