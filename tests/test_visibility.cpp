@@ -2,11 +2,11 @@
 // hand-built scenes with known answers in every n, witnesses checked
 // exactly, and random segments judged independently against the leaves.
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/locate.hpp"
+#include "nvis/visibility/region.hpp"
 #include "nvis/visibility/visibility.hpp"
 #include "test_visibility_scenes.hpp"
 
@@ -41,7 +41,9 @@ void hand_built() {
   const Pts<n> A = vis_test::slab_face<n>(0, 1, 0), B = vis_test::slab_face<n>(0, 1, 1);
   const double big = 3;
   INFO("n = " << n << ", kernel " << K::name);
-  SECTION("zero occluders: full") { CHECK(answer<K, n>(A, B, {}) == Visibility::Full); }
+  SECTION("zero occluders: full") {
+    CHECK(answer<K, n>(A, B, {}) == Visibility::Full);
+  }
   SECTION("an occluder covering the shaft: none") {
     CHECK(answer<K, n>(A, B, {vis_test::slab_face<n>(-big, big, 0.5)}) == Visibility::None);
   }
@@ -62,7 +64,8 @@ void hand_built() {
     // The same big slab would hide everything at 0.5; spanning -0.5 .. 0.25
     // along the last axis (a vertical wall would be another test) is modelled by two
     // pieces: the half behind A is culled, the half in front still covers.
-    CHECK(answer<K, n>(A, B, {vis_test::slab_face<n>(-big, big, -0.5), vis_test::slab_face<n>(-big, big, 0.25)}) ==
+    CHECK(answer<K, n>(A, B,
+                       {vis_test::slab_face<n>(-big, big, -0.5), vis_test::slab_face<n>(-big, big, 0.25)}) ==
           Visibility::None);
   }
 }
@@ -132,7 +135,8 @@ std::vector<Pts<n>> ring(double h) {
     Pts<n> f;
     for (std::size_t m = 0; m < (std::size_t{1} << (n - 1)); ++m) {
       Point<n> p{};
-      for (std::size_t i = 0; i + 1 < n; ++i) p[i] = (m >> i) & 1 ? (i == 1 ? y[1] : x[1]) : (i == 1 ? y[0] : x[0]);
+      for (std::size_t i = 0; i + 1 < n; ++i)
+        p[i] = (m >> i) & 1 ? (i == 1 ? y[1] : x[1]) : (i == 1 ? y[0] : x[0]);
       p[n - 1] = h;
       f.push_back(p);
     }
@@ -189,8 +193,9 @@ TEST_CASE("an occluder whose plane separates parts of A from parts of B blocks b
 
 TEST_CASE("random segments agree with the independent judge, n = 2..5") {
   const std::size_t samples = vis_test::env_samples(300);
-  agree_with_judge<Filtered, 2>(vis_test::slab_face<2>(0, 1, 0), vis_test::slab_face<2>(0, 1, 1),
-                                {vis_test::slab_face<2>(0.3, 0.5, 0.5), vis_test::slab_face<2>(0.45, 0.9, 0.7)}, samples, 3);
+  agree_with_judge<Filtered, 2>(
+      vis_test::slab_face<2>(0, 1, 0), vis_test::slab_face<2>(0, 1, 1),
+      {vis_test::slab_face<2>(0.3, 0.5, 0.5), vis_test::slab_face<2>(0.45, 0.9, 0.7)}, samples, 3);
   agree_with_judge<Filtered, 3>(vis_test::slab_face<3>(0, 1, 0), vis_test::slab_face<3>(0, 1, 1),
                                 {vis_test::slab_face<3>(0.2, 0.6, 0.4), vis_test::slab_face<3>(0.5, 0.9, 0.6),
                                  vis_test::slab_face<3>(-3, 3, -0.5)},
@@ -203,7 +208,8 @@ TEST_CASE("random segments agree with the independent judge, n = 2..5") {
 
 TEST_CASE("Filtered and Exact build the same tree") {
   const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0.25, 1.5, 1);
-  const std::vector<Pts<3>> occ = {vis_test::slab_face<3>(0.2, 0.6, 0.4), vis_test::slab_face<3>(0.5, 0.9, 0.6),
+  const std::vector<Pts<3>> occ = {vis_test::slab_face<3>(0.2, 0.6, 0.4),
+                                   vis_test::slab_face<3>(0.5, 0.9, 0.6),
                                    {{0.5, -1, 0.2}, {0.5, 2, 0.2}, {0.5, 2, 0.8}, {0.5, -1, 0.8}}};
   const auto f = build_visibility<Filtered, 3>(A, B, occ);
   const auto e = build_visibility<Exact, 3>(A, B, occ);
@@ -212,4 +218,66 @@ TEST_CASE("Filtered and Exact build the same tree") {
     CHECK(f.nodes[i].plane == e.nodes[i].plane);
     CHECK(f.nodes[i].label == e.nodes[i].label);
   }
+}
+
+namespace {
+
+// The six faces of the box [0.3, 0.7]^2 x [0.4, 0.6] between A and B: each
+// edge is shared by two faces, with opposite orientations (plane_table.hpp).
+std::vector<Pts<3>> box_faces() {
+  const double lo[3] = {0.3, 0.3, 0.4}, hi[3] = {0.7, 0.7, 0.6};
+  std::vector<Pts<3>> out;
+  for (std::size_t axis = 0; axis < 3; ++axis)
+    for (const double at : {lo[axis], hi[axis]}) {
+      const std::size_t u = (axis + 1) % 3, v = (axis + 2) % 3;
+      Pts<3> f;
+      for (const auto& [a, b] : {std::pair{lo[u], lo[v]}, {hi[u], lo[v]}, {hi[u], hi[v]}, {lo[u], hi[v]}}) {
+        Point<3> p{};
+        p[axis] = at;
+        p[u] = a;
+        p[v] = b;
+        f.push_back(p);
+      }
+      out.push_back(f);
+    }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a hyperplane shared by occluders (a common edge) is stored once, and the tree stays right") {
+  const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0, 1, 1);
+  const auto s = build_visibility<Filtered, 3>(A, B, box_faces());
+  for (std::size_t i = 0; i < s.planes.size(); ++i)
+    for (std::size_t j = i + 1; j < s.planes.size(); ++j) {
+      bool parallel = true;
+      for (std::size_t a = 0; a < 6; ++a)
+        for (std::size_t b = a + 1; b < 6; ++b)
+          parallel =
+              parallel && Exact::sign_apply(
+                              [a, b](auto, const auto& x, const auto& y) {
+                                using T = std::decay_t<decltype(x[0])>;
+                                return T(x[a] * y[b] - x[b] * y[a]);
+                              },
+                              Filtered::exact(s.planes[i]), Filtered::exact(s.planes[j])) == Sign::Zero;
+      INFO("planes " << i << " and " << j);
+      CHECK_FALSE(parallel);
+    }
+  agree_with_judge<Filtered, 3>(A, B, box_faces(), 300, 7);
+  agree_with_judge<Exact, 3>(A, B, box_faces(), 100, 8);
+}
+
+TEST_CASE("the insertion order changes the tree, not the answers") {
+  const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0, 1, 1);
+  auto occ = box_faces();
+  occ.insert(occ.begin(), vis_test::slab_face<3>(0.1, 0.2, 0.3));  // small, first in the input
+  occ.push_back(vis_test::slab_face<3>(-3, 0.35, 0.8));            // big, last
+  BuildOptions unordered;
+  unordered.order = false;
+  const auto a = build_visibility<Filtered, 3>(A, B, occ),
+             b = build_visibility<Filtered, 3>(A, B, occ, unordered);
+  CHECK(visibility(a).visibility == visibility(b).visibility);
+  for (const Point<3> p : {Point<3>{0.5, 0.5, 1}, Point<3>{0.1, 0.9, 1}, Point<3>{0.8, 0.2, 1}})
+    CHECK(visible_region(a, p, true).fraction == Approx(visible_region(b, p, true).fraction).margin(1e-12));
+  CHECK(a.stats.inner_nodes <= b.stats.inner_nodes);
 }

@@ -6,7 +6,7 @@ find_package(TBB REQUIRED)
 find_package(tinyobjloader REQUIRED)
 
 set(NVIS_SHADOWS_SOURCES image.cpp progress.cpp ray_scene.cpp render.cpp exact_method.cpp exact_pairs.cpp exact_cache.cpp
-                          occluder_index.cpp run.cpp)
+                          occluder_index.cpp shaft_planes.cpp run.cpp)
 add_library(nvis_shadows STATIC ${NVIS_SHADOWS_SOURCES})
 target_include_directories(nvis_shadows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. /usr/include/stb)
 target_link_libraries(nvis_shadows PUBLIC nvis::nvis embree TBB::tbb tinyobjloader::tinyobjloader_double

@@ -12,7 +12,7 @@ namespace nvis::shadows {
 namespace {
 
 constexpr char kMagic[9] = "NVISSHDW";
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: structures in visibility format 2
 constexpr std::size_t kHeader = 8 + 4 + 8 + 1 + 4 + 4, kPerPair = 1 + 8;
 
 [[noreturn]] void damaged(const std::string& path, const std::string& what) {

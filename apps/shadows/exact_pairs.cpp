@@ -1,6 +1,7 @@
 #include "shadows/exact_pairs.hpp"
 
 #include "nvis/scene/polygon.hpp"
+#include "shadows/shaft_planes.hpp"
 
 namespace nvis::shadows {
 
@@ -30,9 +31,10 @@ std::vector<Points3> candidate_occluders(const scene::Scene& s, const OccluderIn
   box.extend(Box::of(s.faces[receiver].vertices));
   std::vector<std::uint32_t> ids;
   index.query(box, ids);
+  const ShaftPlanes shaft(s.lights[light].vertices, s.faces[receiver].vertices);
   std::vector<Points3> out;
   for (const std::uint32_t i : ids)
-    if (i != receiver) out.push_back(points_of(s.faces[i].vertices));
+    if (i != receiver && !shaft.separates(s.faces[i].vertices)) out.push_back(points_of(s.faces[i].vertices));
   return out;
 }
 

@@ -3,7 +3,8 @@
 // and their inputs: a pair has a non-empty shaft when some vertex of the
 // receiver lies strictly on a side the light emits towards (decided with
 // exact predicates); its candidate occluders are the faces whose boxes meet
-// the box of light and receiver, found through the OccluderIndex.
+// the box of light and receiver, found through the OccluderIndex, less those
+// that a supporting plane of the shaft separates from it (shaft_planes.hpp).
 #include <array>
 #include <cstdint>
 #include <vector>

@@ -36,6 +36,7 @@ struct BuildOptions {
   bool cull = true;        // drop occluders whose O' is empty or misses the piece
   bool skip_uncut = true;  // insert no hyperplane into a cell it does not cut
   bool prune = true;       // stop at cells proven to hold no real line
+  bool order = true;       // insert the occluders blocking most of the shaft first (occluder_order.hpp)
 };
 
 struct BuildStats {

@@ -1,24 +1,31 @@
 #pragma once
 // Building the visibility structure (bsp.hpp): P_AB - U P_ABOi by BSP set
 // operations (Naylor, Amanatides and Thibault 1990) with the Bajaj-Pascucci
-// split. Each occluder is inserted into every visible leaf of every piece.
-// Its blocked set is the union of two convex classes (all signs >= 0, all
-// <= 0, blocker.hpp); a cell meets class s only if every hyperplane of the
-// occluder has a vertex of the cell strictly on side s, which is checked
-// before any split, so a cell the occluder cannot touch is left alone. A cell
-// that meets both classes is split by the first hyperplane (the classes lie
-// on opposite sides of it); then a chain of splits keeps the part on side s
-// of each hyperplane in turn, leaving the other parts visible, and labels
-// what remains occluded. New cells proven to hold no real line
-// (grassmann.hpp) become empty leaves and are never split again.
+// split. Each occluder that survives culling is inserted into every visible
+// leaf of every piece, the biggest blockers first (occluder_order.hpp), and
+// a piece with no visible leaf left takes no more occluders.
+// An occluder's blocked set is the union of two convex classes (all signs
+// >= 0, all <= 0, blocker.hpp); a cell meets class s only if every
+// hyperplane of the occluder has a vertex of the cell strictly on side s,
+// which is checked before any split, so a cell the occluder cannot touch is
+// left alone. A cell that meets both classes is split by the first
+// hyperplane (the classes lie on opposite sides of it); then a chain of
+// splits keeps the part on side s of each hyperplane in turn, leaving the
+// other parts visible, and labels what remains occluded. New cells proven to
+// hold no real line (grassmann.hpp) become empty leaves and are never split
+// again. A hyperplane shared by several occluders (a common edge) is stored
+// once (plane_table.hpp), and a cell below a node on it knows its side.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "nvis/polytope/split.hpp"
 #include "nvis/visibility/bsp.hpp"
 #include "nvis/visibility/grassmann.hpp"
+#include "nvis/visibility/occluder_order.hpp"
+#include "nvis/visibility/plane_table.hpp"
 
 namespace nvis {
 
@@ -28,43 +35,96 @@ template <class K, std::size_t n>
 class BspBuilder {
  public:
   using Cell = LineCone<K, n>;
+  static constexpr std::uint32_t none = UINT32_MAX;
   explicit BspBuilder(VisibilityStructure<K, n>& s) : s_(s) {}
 
   void build() {
     for (std::uint32_t p = 0; p < s_.shaft.pieces.size(); ++p) {
-      s_.roots.push_back(add_leaf(s_.shaft.pieces[p].cone));
+      s_.roots.push_back(add_leaf(s_.shaft.pieces[p].cone, none));
       std::vector<std::uint32_t> frontier{s_.roots.back()};
-      for (std::uint32_t o = 0; o < s_.occluders.size(); ++o) frontier = insert_occluder(p, o, frontier);
+      auto blockers = admitted(p);
+      // Once no visible leaf is left, later occluders have nothing to split.
+      for (std::size_t k = 0; k < blockers.size() && !frontier.empty(); ++k)
+        frontier = insert_blocker(p, blockers[k], frontier);
     }
     count_nodes(s_);
   }
 
  private:
-  std::vector<std::uint32_t> insert_occluder(std::uint32_t p, std::uint32_t o, const std::vector<std::uint32_t>& frontier) {
+  struct Admitted {
+    std::uint32_t occluder;
+    Blocker<K, n> blocker;
+  };
+
+  // The blockers of piece p that survive culling, in insertion order
+  // (occluder_order.hpp).
+  std::vector<Admitted> admitted(std::uint32_t p) {
+    std::vector<Admitted> out;
+    for (std::uint32_t o = 0; o < s_.occluders.size(); ++o)
+      if (auto b = admit(p, o)) out.push_back({o, std::move(*b)});
+    if (!s_.options.order) return out;
+    std::vector<Face<n>> faces;
+    for (const auto& a : out) faces.push_back(s_.occluders[a.occluder]);
+    std::vector<Admitted> sorted;
+    for (const std::uint32_t k : occluder_order<n>(s_.a_points, s_.b_points, faces))
+      sorted.push_back(std::move(out[k]));
+    return sorted;
+  }
+
+  std::optional<Blocker<K, n>> admit(std::uint32_t p, std::uint32_t o) {
     const auto& piece = s_.shaft.pieces[p];
     auto b = make_blocker<K, n>(s_.shaft, piece, s_.occluders[o], s_.options.cull);
     if (!b) {
       ++s_.stats.culled_empty;
-      return frontier;
+      return std::nullopt;
     }
-    if (s_.options.cull && classes(piece.cone, *b, 0) == 0) {
+    if (s_.options.cull && classes(piece.cone, *b, 0, none) == 0) {
       ++s_.stats.culled_shaft;
-      return frontier;
+      return std::nullopt;
     }
-    blocker_ = &*b;
-    index_.assign(b->planes.size(), -1);
+    return b;
+  }
+
+  std::vector<std::uint32_t> insert_blocker(std::uint32_t p, const Admitted& a,
+                                            const std::vector<std::uint32_t>& frontier) {
+    blocker_ = &a.blocker;
     piece_ = p;
-    occluder_ = o;
+    occluder_ = a.occluder;
+    same_.clear();
+    index_.clear();
+    for (const auto& h : a.blocker.planes) {
+      same_.push_back(table_.find(h));
+      index_.push_back(same_.back() ? std::int32_t(same_.back()->index) : -1);
+    }
     visible_.clear();
     for (std::uint32_t leaf : frontier) insert(leaf);
     return visible_;
   }
 
-  // Bit 1: the cell may meet class +; bit 2: class -. Planes from k0 on.
-  int classes(const Cell& c, const Blocker<K, n>& b, std::size_t k0) const {
+  // The side of plane g that the cell of `leaf` lies on, when an ancestor
+  // was split by g (the children of a split lie on the closed sides of its
+  // plane); 0 when none was.
+  int known_side(std::uint32_t leaf, std::uint32_t g) const {
+    for (std::uint32_t c = leaf, a = parent_[c]; a != none; c = a, a = parent_[a])
+      if (s_.nodes[a].plane == std::int32_t(g)) return s_.nodes[a].pos == c ? 1 : -1;
+    return 0;
+  }
+
+  // The vertices' sides of the current blocker's plane k. A full-
+  // dimensional cell on the closed positive side of a plane has a vertex
+  // strictly on it, so a known side gives the answer without signs.
+  Sides sides(const Cell& c, const Blocker<K, n>& b, std::size_t k, std::uint32_t leaf) const {
+    if (leaf != none && same_[k])
+      if (const int t = known_side(leaf, same_[k]->index) * same_[k]->sign) return Sides{t > 0, t < 0, true};
+    return sides_of<K, line_space_dim<n>>(b.planes[k], c.vertices());
+  }
+
+  // Bit 1: the cell may meet class +; bit 2: class -. Planes from k0 on;
+  // `leaf` is the cell's node, or none for a cell outside the tree.
+  int classes(const Cell& c, const Blocker<K, n>& b, std::size_t k0, std::uint32_t leaf) const {
     bool plus = true, minus = true;
     for (std::size_t k = k0; k < b.planes.size() && (plus || minus); ++k) {
-      const Sides sd = sides_of<K, line_space_dim<n>>(b.planes[k], c.vertices());
+      const Sides sd = sides(c, b, k, leaf);
       plus = plus && sd.positive;
       minus = minus && sd.negative;
     }
@@ -78,7 +138,7 @@ class BspBuilder {
       chain(neg, -1, 1);
       return;
     }
-    const int cls = classes(*s_.cells[leaf], *blocker_, 0);
+    const int cls = classes(*s_.cells[leaf], *blocker_, 0, leaf);
     if (cls == 0) {
       visible_.push_back(leaf);
     } else if (cls == 3) {
@@ -96,8 +156,8 @@ class BspBuilder {
       if (s_.nodes[leaf].label == Label::Empty) return;
       const Cell& c = *s_.cells[leaf];
       if (s_.options.skip_uncut) {
-        if ((classes(c, *blocker_, k) & (sign > 0 ? 1 : 2)) == 0) return visible_.push_back(leaf);
-        const Sides sd = sides_of<K, line_space_dim<n>>(blocker_->planes[k], c.vertices());
+        if ((classes(c, *blocker_, k, leaf) & (sign > 0 ? 1 : 2)) == 0) return visible_.push_back(leaf);
+        const Sides sd = sides(c, *blocker_, k, leaf);
         if (!(sign > 0 ? sd.negative : sd.positive)) continue;
       }
       const auto [pos, neg] = split_leaf(leaf, k);
@@ -108,25 +168,31 @@ class BspBuilder {
     if (s_.nodes[leaf].label != Label::Empty) s_.nodes[leaf].label = Label::Occluded;
   }
 
-  // Make `leaf` an inner node on plane k; its children's cells are the parts
-  // (an empty leaf for a missing part).
+  // Make `leaf` an inner node on the blocker's plane k (stored once, so a
+  // copy of a stored plane splits by the stored one); returns its children
+  // on the positive and negative sides of plane k (an empty leaf for a
+  // missing part).
   std::pair<std::uint32_t, std::uint32_t> split_leaf(std::uint32_t leaf, std::size_t k) {
-    auto r = split(*s_.cells[leaf], blocker_->planes[k]);
+    const std::int32_t g = plane_index(k);
+    auto r = split(*s_.cells[leaf], s_.planes[std::size_t(g)]);
     s_.cells[leaf].reset();
-    const std::uint32_t pos = add_leaf(std::move(r.positive)), neg = add_leaf(std::move(r.negative));
+    const std::uint32_t pos = add_leaf(std::move(r.positive), leaf),
+                        neg = add_leaf(std::move(r.negative), leaf);
     BspNode& node = s_.nodes[leaf];
-    node.plane = plane_index(k);
+    node.plane = g;
     node.pos = pos;
     node.neg = neg;
+    if (same_[k] && same_[k]->sign < 0) return {neg, pos};
     return {pos, neg};
   }
 
-  std::uint32_t add_leaf(std::optional<Cell> cell) {
+  std::uint32_t add_leaf(std::optional<Cell> cell, std::uint32_t parent) {
     const std::uint32_t id = static_cast<std::uint32_t>(s_.nodes.size());
     BspNode node;
     if (!cell || (s_.options.prune && misses_grassmannian<K, n>(*cell))) node.label = Label::Empty;
     s_.nodes.push_back(node);
     s_.cells.push_back(node.label == Label::Empty ? std::nullopt : std::move(cell));
+    parent_.push_back(parent);
     return id;
   }
 
@@ -135,13 +201,17 @@ class BspBuilder {
       index_[k] = static_cast<std::int32_t>(s_.planes.size());
       s_.planes.push_back(blocker_->planes[k]);
       s_.sources.push_back({piece_, occluder_, blocker_->ids[k]});
+      table_.add(std::uint32_t(index_[k]), blocker_->planes[k]);
     }
     return index_[k];
   }
 
   VisibilityStructure<K, n>& s_;
   const Blocker<K, n>* blocker_ = nullptr;
-  std::vector<std::int32_t> index_;
+  std::vector<std::int32_t> index_;             // the current blocker's planes in s_.planes, or -1
+  std::vector<std::optional<SamePlane>> same_;  // ... when a stored plane equals them
+  PlaneTable<K, line_space_dim<n>> table_;
+  std::vector<std::uint32_t> parent_;  // by node id
   std::uint32_t piece_ = 0, occluder_ = 0;
   std::vector<std::uint32_t> visible_;
 };

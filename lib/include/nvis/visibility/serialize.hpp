@@ -1,8 +1,9 @@
 #pragma once
 // A built visibility structure on disk, so a precomputation can be stored
-// and reused (issue 5, section 1). Version 1 layout, little-endian:
+// and reused (issue 5, section 1). Version 2 layout, little-endian:
 //   "NVISVIS\0"  magic (8 bytes)       u32 version   u32 n
-//   u8 certified kernel                u8 x 3 build options
+//   u8 certified kernel                u8 x 4 build options (cull, skip_uncut,
+//                                      prune, order; version 1 had 3)
 //   faces: A, B, then u32 m occluders; each face u32 k points, k x n f64
 //   u32 pieces (must match the pieces the input gives)
 //   u32 planes, each (u32 piece, u32 occluder, u32 flat id of blocker.hpp)
@@ -28,7 +29,7 @@
 namespace nvis {
 
 inline constexpr char visibility_magic[9] = "NVISVIS";
-inline constexpr std::uint32_t visibility_format_version = 1;
+inline constexpr std::uint32_t visibility_format_version = 2;
 
 namespace detail {
 
@@ -59,6 +60,7 @@ std::string serialize_visibility(const VisibilityStructure<K, n>& s) {
   w.u8(s.options.cull);
   w.u8(s.options.skip_uncut);
   w.u8(s.options.prune);
+  w.u8(s.options.order);
   detail::write_face<n>(w, s.a_points);
   detail::write_face<n>(w, s.b_points);
   w.u32(static_cast<std::uint32_t>(s.occluder_points.size()));
@@ -109,7 +111,8 @@ void read_tree(bytes::Reader& r, VisibilityStructure<K, n>& s) {
       bytes::Reader::damaged("node " + std::to_string(i) + " refers to a missing plane or child");
     s.nodes.push_back(node);
   }
-  if (roots != s.shaft.pieces.size()) bytes::Reader::damaged("the number of trees differs from the shaft's pieces");
+  if (roots != s.shaft.pieces.size())
+    bytes::Reader::damaged("the number of trees differs from the shaft's pieces");
   for (auto root : s.roots)
     if (root >= nodes) bytes::Reader::damaged("a root is not a node");
   s.stats.culled_empty = r.u64();
@@ -125,9 +128,13 @@ void recompute_planes(VisibilityStructure<K, n>& s) {
       bytes::Reader::damaged("a plane names a missing piece or occluder");
     auto key = std::make_pair(src.piece, src.occluder);
     auto it = blockers.find(key);
-    if (it == blockers.end())
-      it = blockers.emplace(key, *make_blocker<K, n>(s.shaft, s.shaft.pieces[src.piece], s.occluders[src.occluder], false))
-               .first;
+    if (it == blockers.end()) {
+      // An occluder whose O' is empty has no planes (blocker.hpp): a file
+      // naming one is not what the builder writes.
+      auto b = make_blocker<K, n>(s.shaft, s.shaft.pieces[src.piece], s.occluders[src.occluder], false);
+      if (!b) bytes::Reader::damaged("a plane names an occluder that blocks nothing");
+      it = blockers.emplace(key, std::move(*b)).first;
+    }
     std::size_t k = 0;
     while (k < it->second.ids.size() && it->second.ids[k] != src.flat) ++k;
     if (k == it->second.ids.size()) bytes::Reader::damaged("a plane names a flat its occluder does not have");
@@ -146,27 +153,30 @@ VisibilityStructure<K, n> deserialize_visibility(const std::string& data, bool w
   const std::uint32_t version = r.u32();
   if (version != visibility_format_version)
     throw Error("serialization.version", "the visibility file has format version " + std::to_string(version) +
-                                             "; this nvis reads version " + std::to_string(visibility_format_version));
+                                             "; this nvis reads version " +
+                                             std::to_string(visibility_format_version));
   bytes::Reader sum(data, data.size() - 8, data.size());
   if (sum.u64() != bytes::fnv1a(data.data(), data.size() - 8))
     bytes::Reader::damaged("its checksum does not match its contents");
   const std::uint32_t dim = r.u32();
   if (dim != n)
-    throw Error("serialization.dimension", "the visibility file is for n = " + std::to_string(dim) + ", not n = " +
-                                               std::to_string(n));
+    throw Error("serialization.dimension",
+                "the visibility file is for n = " + std::to_string(dim) + ", not n = " + std::to_string(n));
   if ((r.u8() == 1) != K::certified)
     throw Error("serialization.kernel", std::string("the visibility file was built with a ") +
-                                            (K::certified ? "non-certified" : "certified") + " kernel, read with " +
-                                            K::name);
+                                            (K::certified ? "non-certified" : "certified") +
+                                            " kernel, read with " + K::name);
   VisibilityStructure<K, n> s;
   s.options.cull = r.u8();
   s.options.skip_uncut = r.u8();
   s.options.prune = r.u8();
+  s.options.order = r.u8();
   s.a_points = detail::read_face<n>(r);
   s.b_points = detail::read_face<n>(r);
   s.occluder_points.resize(r.count(4));
   for (auto& o : s.occluder_points) o = detail::read_face<n>(r);
-  s.shaft = make_shaft<K, n>(detail::named_face<K, n>(s.a_points, "face a"), detail::named_face<K, n>(s.b_points, "face b"));
+  s.shaft = make_shaft<K, n>(detail::named_face<K, n>(s.a_points, "face a"),
+                             detail::named_face<K, n>(s.b_points, "face b"));
   for (std::size_t i = 0; i < s.occluder_points.size(); ++i)
     s.occluders.push_back(detail::named_face<K, n>(s.occluder_points[i], "occluder " + std::to_string(i)));
   if (r.u32() != s.shaft.pieces.size()) bytes::Reader::damaged("the number of shaft pieces differs");

@@ -1,0 +1,88 @@
+#pragma once
+// The distinct hyperplanes of a visibility structure, found up to a nonzero
+// factor. Neighbouring occluders share edges (the faces of one beam, collinear
+// edges along a row of beams), and a shared (n-2)-flat is one hyperplane of
+// the line space (Sect. 3.2). The builder (build.hpp) inserts it once: a
+// later occluder's copy reuses the node's plane, and a cell below that node
+// is known to lie on one side of it. Without this, every vertex born on the
+// hyperplane has a zero sign against the copy, which a filtered kernel can
+// only certify exactly.
+//
+// Candidates are looked up by a hash of the rounded, normalized doubles;
+// equality is then decided exactly (every 2x2 minor zero, and the factor's
+// sign from the dot product), so rounding can only miss a copy, never
+// confuse two hyperplanes.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "nvis/kernels/sign.hpp"
+
+namespace nvis {
+
+// A stored hyperplane equal to a query h: h = sign * planes[index] (times a
+// positive factor).
+struct SamePlane {
+  std::uint32_t index = 0;
+  int sign = 1;
+};
+
+template <class K, std::size_t D>
+class PlaneTable {
+ public:
+  using Vec = typename K::template Vec<D>;
+
+  void add(std::uint32_t index, const Vec& h) { buckets_[key(h)].push_back({index, h}); }
+
+  std::optional<SamePlane> find(const Vec& h) const {
+    const auto it = buckets_.find(key(h));
+    if (it == buckets_.end()) return std::nullopt;
+    for (const auto& e : it->second)
+      if (parallel(e.plane, h)) return SamePlane{e.index, to_int(K::sign_dot(e.plane, h))};
+    return std::nullopt;
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t index;
+    Vec plane;
+  };
+
+  static bool parallel(const Vec& a, const Vec& b) {
+    for (std::size_t i = 0; i < D; ++i)
+      for (std::size_t j = i + 1; j < D; ++j) {
+        const Sign s = K::sign_apply(
+            [i, j](auto, const auto& x, const auto& y) {
+              using T = std::decay_t<decltype(x[0])>;
+              return T(x[i] * y[j] - x[j] * y[i]);
+            },
+            a, b);
+        if (s != Sign::Zero) return false;
+      }
+    return true;
+  }
+
+  // The direction rounded to 2^-24 after scaling the largest component to
+  // +1, so that h and -h, and positive multiples, share a key (up to
+  // rounding at a grid line).
+  static std::uint64_t key(const Vec& h) {
+    const auto a = K::approx(h);
+    std::size_t big = 0;
+    for (std::size_t k = 1; k < D; ++k)
+      if (std::fabs(a[k]) > std::fabs(a[big])) big = k;
+    std::uint64_t out = 1469598103934665603ull;
+    for (std::size_t k = 0; k < D; ++k) {
+      const double x = a[big] != 0 ? a[k] / a[big] : 0;
+      out = (out ^ std::uint64_t(std::llround(std::ldexp(x, 24)))) * 1099511628211ull;
+    }
+    return out;
+  }
+
+  std::unordered_map<std::uint64_t, std::vector<Entry>> buckets_;
+};
+
+}  // namespace nvis
