@@ -1,7 +1,6 @@
 // Cones of the line space: hull, split, lattice and validator, on every
 // certified kernel, with Filtered and Exact required to agree exactly.
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "nvis/geometry/line_space.hpp"
@@ -106,7 +105,8 @@ TEST_CASE("split chains: both parts valid, Filtered and Exact identical") {
         REQUIRE(rep.ok());
       }
     // Follow the larger part so the chain stays interesting.
-    const bool pos = sf.positive && (!sf.negative || sf.positive->num_vertices() >= sf.negative->num_vertices());
+    const bool pos =
+        sf.positive && (!sf.negative || sf.positive->num_vertices() >= sf.negative->num_vertices());
     auto& nf = pos ? sf.positive : sf.negative;
     auto& ne = pos ? se.positive : se.negative;
     REQUIRE(nf->num_vertices() == ne->num_vertices());
@@ -119,4 +119,42 @@ TEST_CASE("split chains: both parts valid, Filtered and Exact identical") {
   const auto r = validate(ce, true);
   INFO((r.ok() ? "" : r.problems.front()));
   CHECK(r.ok());
+}
+
+// The word-wise adjacency test (one AND per common facet over the vertices'
+// bit rows, adjacency.hpp) against its definition, on random incidences
+// with more than 64 vertices and facets (several words per row): u, w are
+// adjacent iff they share at least min_common facets and no third vertex
+// lies on all of them.
+TEST_CASE("combinatorial_edges is the adjacency test's definition") {
+  std::mt19937 rng(11);
+  for (const std::size_t facets : {5u, 70u, 130u})
+    for (const double density : {0.3, 0.7, 0.95}) {
+      const std::size_t vertices = 90;
+      std::bernoulli_distribution on_facet(density);
+      std::vector<IndexSet> on(vertices, IndexSet(facets));
+      std::vector<std::vector<bool>> inc(vertices, std::vector<bool>(facets));
+      for (std::size_t v = 0; v < vertices; ++v)
+        for (std::size_t f = 0; f < facets; ++f)
+          if ((inc[v][f] = on_facet(rng))) on[v].insert(f);
+      std::vector<std::uint32_t> among;
+      for (std::uint32_t v = 0; v < vertices; v += 1 + v % 2) among.push_back(v);
+      const std::size_t min_common = 3;
+      std::vector<Edge> expect;
+      for (std::size_t a = 0; a < among.size(); ++a)
+        for (std::size_t b = a + 1; b < among.size(); ++b) {
+          const auto u = among[a], w = among[b];
+          std::size_t common = 0;
+          for (std::size_t f = 0; f < facets; ++f) common += inc[u][f] && inc[w][f];
+          bool blocked = false;
+          for (auto z : among) {
+            bool covers = z != u && z != w;
+            for (std::size_t f = 0; f < facets && covers; ++f)
+              covers = !(inc[u][f] && inc[w][f]) || inc[z][f];
+            blocked = blocked || covers;
+          }
+          if (common >= min_common && !blocked) expect.push_back({u, w});
+        }
+      CHECK(combinatorial_edges(on, among, min_common) == expect);
+    }
 }

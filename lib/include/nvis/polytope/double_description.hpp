@@ -4,14 +4,14 @@
 // constraint at a time from the whole space. Each step is the split of the
 // current cone by the constraint's hyperplane, keeping the positive part,
 // with the same combinatorial adjacency test as the Bajaj-Pascucci split.
-#include <cstddef>
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "nvis/kernels/error.hpp"
-
 #include "nvis/kernels/sign.hpp"
 #include "nvis/polytope/adjacency.hpp"
 #include "nvis/polytope/index_set.hpp"
@@ -80,11 +80,14 @@ class DoubleDescription {
     }
     const std::size_t pointed_dim = D - lineality_.size();
     const std::size_t min_common = pointed_dim >= 2 ? pointed_dim - 2 : 0;
+    std::size_t width = 0;
+    for (const auto& t : tight_) width = std::max(width, t.words() * 64);
+    AdjacencyTest test(tight_, all, width, min_common);
     std::vector<Vec> rays;
     std::vector<IndexSet> tight;
     for (std::uint32_t p : pos)
       for (std::uint32_t q : neg)
-        if (adjacent(tight_, p, q, all, min_common)) {
+        if (test.adjacent(p, q)) {
           rays.push_back(K::combine(g, rays_[p], rays_[q]));
           tight.push_back(tight_[p] & tight_[q]);
           tight.back().insert(k);
@@ -109,9 +112,10 @@ class DoubleDescription {
     if constexpr (!K::certified) {
       const std::size_t d = lineality_.size() < D ? D - lineality_.size() - 1 : 0;
       if (static_cast<double>(rays_.size()) > 4 * upper_bound(count_, d) + 64)
-        throw Error("cone.inconsistent", "the kernel's signs are inconsistent: the double description produced " +
-                                             std::to_string(rays_.size()) + " rays, more than a cone of " +
-                                             std::to_string(count_) + " generators can have");
+        throw Error("cone.inconsistent",
+                    "the kernel's signs are inconsistent: the double description produced " +
+                        std::to_string(rays_.size()) + " rays, more than a cone of " +
+                        std::to_string(count_) + " generators can have");
     }
   }
 

@@ -5,6 +5,7 @@
 // description method; the generators that are extreme rays become the
 // vertices, zero and redundant ones are dropped, and the edges come from the
 // combinatorial adjacency test.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -32,13 +33,15 @@ bool is_zero_vec(const typename K::template Vec<D>& v) {
 
 // The extreme generators: g is extreme iff no other generator (another ray)
 // lies on every facet g lies on; of equal facet sets, the first is kept.
-inline std::vector<std::uint32_t> extreme_generators(const std::vector<IndexSet>& on, const std::vector<std::uint32_t>& live,
+inline std::vector<std::uint32_t> extreme_generators(const std::vector<IndexSet>& on,
+                                                     const std::vector<std::uint32_t>& live,
                                                      std::size_t num_facets) {
   std::vector<std::uint32_t> out;
   for (std::uint32_t g : live) {
     if (on[g].count() == num_facets)
-      throw Error("cone.not_pointed",
-                  "the generators span a cone that contains a line (a generator and its opposite are both in it)");
+      throw Error(
+          "cone.not_pointed",
+          "the generators span a cone that contains a line (a generator and its opposite are both in it)");
     bool extreme = true;
     for (std::uint32_t o : live) {
       if (o == g || !on[g].subset_of(on[o])) continue;
@@ -51,13 +54,17 @@ inline std::vector<std::uint32_t> extreme_generators(const std::vector<IndexSet>
 
 }  // namespace detail
 
-// The edges among `vertices` (indices into `on`, their facet sets).
-inline std::vector<Edge> combinatorial_edges(const std::vector<IndexSet>& on, const std::vector<std::uint32_t>& among,
+// The edges among `among` (indices into `on`, their facet sets).
+inline std::vector<Edge> combinatorial_edges(const std::vector<IndexSet>& on,
+                                             const std::vector<std::uint32_t>& among,
                                              std::size_t min_common) {
+  std::size_t width = 0;
+  for (std::uint32_t v : among) width = std::max(width, on[v].words() * 64);
+  AdjacencyTest test(on, among, width, min_common);
   std::vector<Edge> edges;
   for (std::size_t a = 0; a < among.size(); ++a)
     for (std::size_t b = a + 1; b < among.size(); ++b)
-      if (adjacent(on, among[a], among[b], among, min_common)) edges.push_back({among[a], among[b]});
+      if (test.adjacent(a, b)) edges.push_back({among[a], among[b]});
   return edges;
 }
 
@@ -76,7 +83,8 @@ Cone<D, K> Cone<D, K>::hull(const std::vector<Vec>& generators) {
                                                  std::to_string(D));
   const auto& facets = dd.rays();
   std::vector<IndexSet> on(generators.size(), IndexSet(facets.size()));
-  for (std::size_t j = 0; j < facets.size(); ++j) dd.tight()[j].for_each([&](std::size_t g) { on[g].insert(j); });
+  for (std::size_t j = 0; j < facets.size(); ++j)
+    dd.tight()[j].for_each([&](std::size_t g) { on[g].insert(j); });
   const auto extreme = detail::extreme_generators(on, live, facets.size());
   std::vector<Vec> vertices;
   std::vector<IndexSet> incidence;

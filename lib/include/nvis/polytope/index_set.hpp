@@ -8,6 +8,8 @@
 #include <functional>
 #include <vector>
 
+#include "nvis/polytope/bit_rows.hpp"
+
 namespace nvis {
 
 class IndexSet {
@@ -16,12 +18,15 @@ class IndexSet {
   explicit IndexSet(std::size_t universe) : w_((universe + 63) / 64, 0) {}
 
   void resize(std::size_t universe) { w_.resize((universe + 63) / 64, 0); }
-  void insert(std::size_t i) { grow(i); w_[i / 64] |= std::uint64_t{1} << (i % 64); }
+  void insert(std::size_t i) {
+    grow(i);
+    w_[i / 64] |= std::uint64_t{1} << (i % 64);
+  }
   bool contains(std::size_t i) const { return i / 64 < w_.size() && (w_[i / 64] >> (i % 64)) & 1u; }
 
   std::size_t count() const {
     std::size_t c = 0;
-    for (auto x : w_) c += static_cast<std::size_t>(std::popcount(x));
+    for (auto x : w_) c += popcount64(x);
     return c;
   }
 
@@ -52,6 +57,11 @@ class IndexSet {
       for (std::uint64_t x = w_[i]; x; x &= x - 1) f(i * 64 + static_cast<std::size_t>(std::countr_zero(x)));
   }
 
+  // The words of the set (bit i of word k is element 64 k + i); words past
+  // words() are zero.
+  std::size_t words() const { return w_.size(); }
+  std::uint64_t word(std::size_t i) const { return i < w_.size() ? w_[i] : 0; }
+
   std::size_t hash() const {
     std::size_t h = 0;
     for (std::size_t i = 0; i < w_.size(); ++i)
@@ -60,7 +70,6 @@ class IndexSet {
   }
 
  private:
-  std::uint64_t word(std::size_t i) const { return i < w_.size() ? w_[i] : 0; }
   void grow(std::size_t i) {
     if (i / 64 >= w_.size()) w_.resize(i / 64 + 1, 0);
   }

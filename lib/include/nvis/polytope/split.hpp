@@ -28,22 +28,22 @@ struct SplitPart {
   using Vec = typename K::template Vec<D>;
   const Cone<D, K>& cone;
   const std::vector<Sign>& sign;
-  const std::vector<Vec>& cut_vertex;    // one per cut edge
-  const std::vector<IndexSet>& cut_on;   // facets of P the cut vertex lies on
-  const std::vector<Edge>& cut_edge;     // the edge it cuts
+  const std::vector<Vec>& cut_vertex;   // one per cut edge
+  const std::vector<IndexSet>& cut_on;  // facets of P the cut vertex lies on
+  const std::vector<Edge>& cut_edge;    // the edge it cuts
   Sign side;
 
   std::optional<Cone<D, K>> build(const Vec& h) const {
     std::vector<std::uint32_t> vmap(cone.num_vertices(), UINT32_MAX);
     std::vector<Vec> vertices;
-    std::vector<IndexSet> old_on;
+    std::vector<const IndexSet*> old_on;  // not copied: the part's own sets are built in assemble
     bool strict = false;
     for (std::size_t v = 0; v < cone.num_vertices(); ++v) {
       if (sign[v] != side && sign[v] != Sign::Zero) continue;
       strict = strict || sign[v] == side;
       vmap[v] = static_cast<std::uint32_t>(vertices.size());
       vertices.push_back(cone.vertex(v));
-      old_on.push_back(cone.facets_of(v));
+      old_on.push_back(&cone.facets_of(v));
     }
     if (!strict) return std::nullopt;  // empty or lower-dimensional
     std::vector<std::uint32_t> on_h;
@@ -52,12 +52,13 @@ struct SplitPart {
     std::vector<Edge> edges;
     for (const Edge& e : cone.edges()) {
       const std::uint32_t a = vmap[e[0]], b = vmap[e[1]];
-      if (a != UINT32_MAX && b != UINT32_MAX && (sign[e[0]] == side || sign[e[1]] == side)) edges.push_back({a, b});
+      if (a != UINT32_MAX && b != UINT32_MAX && (sign[e[0]] == side || sign[e[1]] == side))
+        edges.push_back({a, b});
     }
     for (std::size_t c = 0; c < cut_vertex.size(); ++c) {
       const std::uint32_t id = static_cast<std::uint32_t>(vertices.size());
       vertices.push_back(cut_vertex[c]);
-      old_on.push_back(cut_on[c]);
+      old_on.push_back(&cut_on[c]);
       on_h.push_back(id);
       const std::uint32_t kept = sign[cut_edge[c][0]] == side ? cut_edge[c][0] : cut_edge[c][1];
       edges.push_back({vmap[kept], id});
@@ -68,14 +69,15 @@ struct SplitPart {
   // Facets of the part: the old facets that keep a vertex strictly on this
   // side (the others meet the part only inside h), then h itself, oriented
   // inward.
-  std::optional<Cone<D, K>> assemble(const Vec& h, std::vector<Vec> vertices, const std::vector<IndexSet>& old_on,
+  std::optional<Cone<D, K>> assemble(const Vec& h, std::vector<Vec> vertices,
+                                     const std::vector<const IndexSet*>& old_on,
                                      const std::vector<std::uint32_t>& on_h, std::vector<Edge> edges) const {
     const std::size_t nv = vertices.size();
     std::vector<bool> strictly(nv, true);
     for (std::uint32_t v : on_h) strictly[v] = false;
     std::vector<bool> keep(cone.num_facets(), false);
     for (std::size_t v = 0; v < nv; ++v)
-      if (strictly[v]) old_on[v].for_each([&](std::size_t f) { keep[f] = true; });
+      if (strictly[v]) old_on[v]->for_each([&](std::size_t f) { keep[f] = true; });
     std::vector<std::uint32_t> fmap(cone.num_facets(), UINT32_MAX);
     std::vector<Vec> facets;
     for (std::size_t f = 0; f < cone.num_facets(); ++f)
@@ -87,7 +89,7 @@ struct SplitPart {
     facets.push_back(side == Sign::Positive ? h : K::negate(h));
     std::vector<IndexSet> on(nv, IndexSet(facets.size()));
     for (std::size_t v = 0; v < nv; ++v)
-      old_on[v].for_each([&](std::size_t f) {
+      old_on[v]->for_each([&](std::size_t f) {
         if (fmap[f] != UINT32_MAX) on[v].insert(fmap[f]);
       });
     for (std::uint32_t v : on_h) on[v].insert(hf);
