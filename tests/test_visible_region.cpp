@@ -3,7 +3,6 @@
 // point-to-point segment tests within sampling error, in n = 2..5; Filtered
 // and Exact print the same answer.
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <random>
 
@@ -38,8 +37,8 @@ Point<n> uniform_in(const Pts<n>& f, std::mt19937_64& rng) {
 }
 
 template <class K, std::size_t n>
-void fractions_match_sampling(const Pts<n>& a, const Pts<n>& b, const std::vector<Pts<n>>& occ, std::size_t points,
-                              std::size_t samples, std::uint64_t seed) {
+void fractions_match_sampling(const Pts<n>& a, const Pts<n>& b, const std::vector<Pts<n>>& occ,
+                              std::size_t points, std::size_t samples, std::uint64_t seed) {
   const auto s = build_visibility<K, n>(a, b, occ);
   const RegionQuery<K, n> q(s);
   std::mt19937_64 rng(seed);
@@ -55,7 +54,8 @@ void fractions_match_sampling(const Pts<n>& a, const Pts<n>& b, const std::vecto
       seen += v == 0;
     }
     const double est = static_cast<double>(seen) / static_cast<double>(counted);
-    const double sigma = std::sqrt(std::max(r.fraction * (1 - r.fraction), 1e-4) / static_cast<double>(counted));
+    const double sigma =
+        std::sqrt(std::max(r.fraction * (1 - r.fraction), 1e-4) / static_cast<double>(counted));
     INFO("n = " << n << ", point " << i << ": exact " << r.fraction << ", sampled " << est);
     CHECK(std::fabs(r.fraction - est) <= 5 * sigma + 1.0 / static_cast<double>(counted));
     CHECK(r.fraction >= 0);
@@ -96,6 +96,90 @@ TEST_CASE("a half-plane occluder hides an exactly known part") {
   CHECK(visible_region(f, Point<3>{0.2, 0.5, 1}).fraction == Approx(0.8).epsilon(1e-12));
 }
 
+namespace {
+
+// The box [0.5, 4] x [-4, 4]^(n-2) at height 0.5: the half-space x_0 >= 0.5
+// across the whole shaft.
+template <std::size_t n>
+Pts<n> half_space_occluder() {
+  Pts<n> out{Point<n>{}};
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    Pts<n> next;
+    for (auto p : out)
+      for (double x : {i == 0 ? 0.5 : -4.0, 4.0}) {
+        p[i] = x;
+        next.push_back(p);
+      }
+    out = next;
+  }
+  for (auto& p : out) p[n - 1] = 0.5;
+  return out;
+}
+
+// From p = (0.2, .., 0.2, 1) the segment to x of A crosses height 0.5 at
+// (x + p)/2, hidden iff x_0 >= 0.8. A is the unit box (seen: 0.8 of it) or,
+// for n >= 4, the simplex with legs L = n - 1 (seen: 1 - ((L - 0.8)/L)^(n-1)).
+template <class K, std::size_t n>
+void known_fraction() {
+  INFO("n = " << n << ", kernel " << K::name);
+  const Pts<n> A = vis_test::slab_face<n>(0, 1, 0), B = vis_test::slab_face<n>(0, 1, 1);
+  Point<n> p;
+  p.fill(0.2);
+  p[n - 1] = 1;
+  const double L = n - 1;
+  const double expected = n <= 3 ? 0.8 : 1 - std::pow((L - 0.8) / L, static_cast<double>(n - 1));
+  const auto s = build_visibility<K, n>(A, B, {half_space_occluder<n>()});
+  CHECK(visible_region(s, p, true).fraction == Approx(expected).epsilon(1e-12));
+}
+
+// An occluder with a vertex at p lies in a hyperplane through p, so the
+// open segments from p to A meet it in a set of measure zero: it hides
+// nothing (PROTOCOL.md: X is seen when the open segment PX misses every
+// occluder). Its boundary flats through p vanish on every line through p,
+// the degenerate branch of region.hpp, which decides them for p moved
+// towards B's centroid: that gives the limit of the region from points of B
+// near p, not the region from p, and hides a part of A (0.58 of it is seen
+// in n = 3). Open bug.
+template <class K, std::size_t n>
+void touching_hides_nothing() {
+  INFO("n = " << n << ", kernel " << K::name);
+  const Pts<n> A = vis_test::slab_face<n>(0, 1, 0), B = vis_test::slab_face<n>(0, 1, 1);
+  Point<n> p;
+  p.fill(0.2);
+  p[n - 1] = 1;
+  Pts<n> touching{p};
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    Point<n> v = p;
+    v[i] += 0.3;
+    v[n - 1] -= 0.5;
+    touching.push_back(v);
+  }
+  CHECK(visible_region(build_visibility<K, n>(A, B, {touching}), p, true).fraction ==
+        Approx(1).epsilon(1e-12));
+  const auto both = build_visibility<K, n>(A, B, {half_space_occluder<n>(), touching});
+  const auto alone = build_visibility<K, n>(A, B, {half_space_occluder<n>()});
+  CHECK(visible_region(both, p, true).fraction ==
+        Approx(visible_region(alone, p, true).fraction).epsilon(1e-12));
+}
+
+}  // namespace
+
+TEST_CASE("exactly known fractions in every n") {
+  known_fraction<Filtered, 2>();
+  known_fraction<Exact, 2>();
+  known_fraction<Filtered, 3>();
+  known_fraction<Exact, 3>();
+  known_fraction<Filtered, 4>();
+  known_fraction<Filtered, 5>();
+}
+
+TEST_CASE("an occluder with a vertex at the point hides nothing from it", "[.][open]") {
+  touching_hides_nothing<Filtered, 2>();
+  touching_hides_nothing<Exact, 3>();
+  touching_hides_nothing<Filtered, 4>();
+  touching_hides_nothing<Filtered, 5>();
+}
+
 TEST_CASE("points off B are an error") {
   const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0, 1, 1);
   const auto s = build_visibility<Filtered, 3>(A, B, {});
@@ -110,14 +194,14 @@ TEST_CASE("points off B are an error") {
 
 TEST_CASE("fractions agree with Monte-Carlo estimates, n = 2..5") {
   const std::size_t samples = vis_test::env_samples(400);
-  fractions_match_sampling<Filtered, 2>(vis_test::slab_face<2>(0, 1, 0), vis_test::slab_face<2>(0, 1, 1),
-                                        {vis_test::slab_face<2>(0.3, 0.5, 0.5), vis_test::slab_face<2>(0.45, 0.9, 0.7)},
-                                        6, samples, 11);
-  fractions_match_sampling<Filtered, 3>(
-      vis_test::slab_face<3>(0, 1, 0), vis_test::slab_face<3>(0, 1, 1),
-      {vis_test::slab_face<3>(0.2, 0.6, 0.4), vis_test::slab_face<3>(0.5, 0.9, 0.6),
-       {{0.5, -1, 0.2}, {0.5, 2, 0.2}, {0.5, 2, 0.8}, {0.5, -1, 0.8}}},
-      6, samples, 12);
+  fractions_match_sampling<Filtered, 2>(
+      vis_test::slab_face<2>(0, 1, 0), vis_test::slab_face<2>(0, 1, 1),
+      {vis_test::slab_face<2>(0.3, 0.5, 0.5), vis_test::slab_face<2>(0.45, 0.9, 0.7)}, 6, samples, 11);
+  fractions_match_sampling<Filtered, 3>(vis_test::slab_face<3>(0, 1, 0), vis_test::slab_face<3>(0, 1, 1),
+                                        {vis_test::slab_face<3>(0.2, 0.6, 0.4),
+                                         vis_test::slab_face<3>(0.5, 0.9, 0.6),
+                                         {{0.5, -1, 0.2}, {0.5, 2, 0.2}, {0.5, 2, 0.8}, {0.5, -1, 0.8}}},
+                                        6, samples, 12);
   fractions_match_sampling<Exact, 3>(vis_test::slab_face<3>(0, 1, 0), vis_test::slab_face<3>(0, 1, 1),
                                      {vis_test::slab_face<3>(0.2, 0.6, 0.4)}, 3, samples, 13);
   fractions_match_sampling<Filtered, 4>(vis_test::slab_face<4>(0, 1, 0), vis_test::slab_face<4>(0, 1, 1),
@@ -128,7 +212,8 @@ TEST_CASE("fractions agree with Monte-Carlo estimates, n = 2..5") {
 
 TEST_CASE("Filtered and Exact give identical regions with canonical rounding") {
   const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0.25, 1.5, 1);
-  const std::vector<Pts<3>> occ = {vis_test::slab_face<3>(0.2, 0.6, 0.4), vis_test::slab_face<3>(0.5, 0.9, 0.6)};
+  const std::vector<Pts<3>> occ = {vis_test::slab_face<3>(0.2, 0.6, 0.4),
+                                   vis_test::slab_face<3>(0.5, 0.9, 0.6)};
   const auto f = build_visibility<Filtered, 3>(A, B, occ);
   const auto e = build_visibility<Exact, 3>(A, B, occ);
   std::mt19937_64 rng(5);
