@@ -1,12 +1,33 @@
-// The visibility structure (issue 5, section 5): BSP build time and node
-// count against the number of occluders (random and clustered scenes,
-// n = 2..5), node counts with and without each modelling option, the time
-// per `visible` query (build + decision, as a from-scratch polygon-to-polygon
-// query) and per `visible_region` query (one point on a prebuilt structure),
-// per kernel. NVIS_VIS_BENCH_MAX caps the occluder counts (default 200).
+// The visibility structure (issue 5, section 5).
+//
+// 1. Node counts with and without each modelling option (a table).
+// 2. The sweep (a table): BSP build time and node count against the number
+//    of occluders 1 .. 200, random and clustered scenes, n = 2..5, per
+//    kernel, with the time of the `visible` decision on the built tree
+//    (build + decision is a from-scratch polygon-to-polygon query, the
+//    Haumont-Makinen-Nirenstein anchor) and the median time of one
+//    `visible_region` query. Each configuration runs in a child process
+//    under a CPU-time limit (setrlimit), so one that would take longer is
+//    reported "exceeded" instead of hanging the run; larger counts of the
+//    same family are then not tried.
+// 3. Google Benchmark timings of `visible` and `visible_region` at small
+//    counts (statistics for the microsecond-scale queries).
+//
+// Environment: NVIS_VIS_BENCH_MAX caps the occluder counts (default 200),
+// NVIS_VIS_BENCH_BUDGET is the CPU seconds per configuration (default 20),
+// NVIS_VIS_BENCH_DIMS the dimensions of the sweep (digits, default "2345"),
+// NVIS_VIS_BENCH_SWEEP=0 skips the sweep, NVIS_VIS_BENCH_OPTIONS=0 the
+// option table.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <exception>
 #include <random>
 #include <string>
 #include <vector>
@@ -80,19 +101,19 @@ std::vector<Pts<n>> occluders(std::size_t m, bool clustered, std::uint64_t seed)
   return out;
 }
 
-template <class K, std::size_t n>
-void bm_build(benchmark::State& state, bool clustered, BuildOptions opt) {
-  const auto occ = occluders<n>(static_cast<std::size_t>(state.range(0)), clustered, 42);
-  const auto a = end_face<n>(0), b = end_face<n>(1);
-  BuildStats st;
-  for (auto _ : state) {
-    auto s = build_visibility<K, n>(a, b, occ, opt);
-    st = s.stats;
-    benchmark::DoNotOptimize(s.nodes.data());
+// Points of B (x_(n-1) = 1 inside the box or simplex), for region queries.
+template <std::size_t n>
+std::vector<Point<n>> points_on_b(std::size_t count) {
+  gen::Rng rng(7);
+  std::vector<Point<n>> pts;
+  for (std::size_t i = 0; i < count; ++i) {
+    Point<n> p{};
+    double left = 1;
+    for (std::size_t k = 0; k + 1 < n; ++k) left -= (p[k] = gen::uniform(rng, 0, n <= 3 ? 1.0 : left / 2));
+    p[n - 1] = 1;
+    pts.push_back(p);
   }
-  state.counters["inner"] = static_cast<double>(st.inner_nodes);
-  state.counters["leaves"] = static_cast<double>(st.leaves);
-  state.counters["culled"] = static_cast<double>(st.culled_empty + st.culled_shaft);
+  return pts;
 }
 
 template <class K, std::size_t n>
@@ -109,15 +130,7 @@ void bm_region(benchmark::State& state, bool clustered) {
   const auto occ = occluders<n>(static_cast<std::size_t>(state.range(0)), clustered, 42);
   const auto s = build_visibility<K, n>(end_face<n>(0), end_face<n>(1), occ);
   const RegionQuery<K, n> q(s);
-  gen::Rng rng(7);
-  std::vector<Point<n>> pts;
-  for (int i = 0; i < 64; ++i) {
-    Point<n> p{};
-    double left = 1;
-    for (std::size_t k = 0; k + 1 < n; ++k) left -= (p[k] = gen::uniform(rng, 0, n <= 3 ? 1.0 : left / 2));
-    p[n - 1] = 1;
-    pts.push_back(p);
-  }
+  const auto pts = points_on_b<n>(64);
   std::size_t i = 0;
   double seen = 0;
   for (auto _ : state) seen += q.query(pts[i++ % pts.size()]).fraction;
@@ -130,7 +143,10 @@ template <std::size_t n>
 void option_table(std::size_t m) {
   const auto a = end_face<n>(0), b = end_face<n>(1);
   const char* names[] = {"all on", "cull off", "skip_uncut off", "prune off", "all off"};
-  const BuildOptions opts[] = {{true, true, true}, {false, true, true}, {true, false, true}, {true, true, false},
+  const BuildOptions opts[] = {{true, true, true},
+                               {false, true, true},
+                               {true, false, true},
+                               {true, true, false},
                                {false, false, false}};
   for (bool clustered : {false, true}) {
     const auto occ = occluders<n>(m, clustered, 42);
@@ -143,25 +159,187 @@ void option_table(std::size_t m) {
   }
 }
 
+// CPU time of this process, in seconds (the sweep runs single-threaded in
+// its child, so this is the configuration's own work).
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+// What a child reports through its pipe.
+struct SweepRow {
+  double build = 0, decision = 0, region = 0;  // CPU seconds (medians)
+  std::size_t inner = 0, leaves = 0, culled = 0, builds = 0;
+  char verdict[64] = {};
+};
+
+// The CPU time of one call of f: batches of r calls, r doubled until a batch
+// takes 50 ms (this machine's CPU clock advances in steps of a few ms), then
+// the median over up to 5 batches; no more batches once `spend` seconds
+// are used. `runs` gets the number of calls.
+template <class F>
+double cpu_per_call(F f, double spend, std::size_t& runs) {
+  const double start = cpu_seconds();
+  std::size_t r = 1;
+  std::vector<double> per_call;
+  runs = 0;
+  while (per_call.size() < 5) {
+    const double t0 = cpu_seconds();
+    for (std::size_t i = 0; i < r; ++i) f();
+    const double t = cpu_seconds() - t0;
+    runs += r;
+    if (t >= 0.05 || cpu_seconds() - start >= spend) per_call.push_back(t / static_cast<double>(r));
+    if (t < 0.05 && per_call.empty()) r *= 2;
+    if (cpu_seconds() - start >= spend) break;
+  }
+  return median(per_call);
+}
+
+// One configuration, measured in the child: the build, the decision on the
+// built tree, and a region query (cycling over 32 points of B), each
+// given at most a quarter of the budget for repetitions.
+template <class K, std::size_t n>
+SweepRow sweep_one(std::size_t m, bool clustered, double budget) {
+  SweepRow row;
+  const auto occ = occluders<n>(m, clustered, 42);
+  const auto a = end_face<n>(0), b = end_face<n>(1);
+  std::optional<VisibilityStructure<K, n>> s;
+  row.build = cpu_per_call([&] { s.emplace(build_visibility<K, n>(a, b, occ)); }, budget / 4, row.builds);
+  row.inner = s->stats.inner_nodes;
+  row.leaves = s->stats.leaves;
+  row.culled = s->stats.culled_empty + s->stats.culled_shaft;
+  std::string verdict;
+  std::size_t runs = 0;
+  try {
+    row.decision =
+        cpu_per_call([&] { verdict = std::string(to_string(visibility(*s).visibility)); }, budget / 4, runs);
+  } catch (const Error& e) {
+    verdict = "error " + std::string(e.rule());
+  }
+  std::snprintf(row.verdict, sizeof row.verdict, "%s", verdict.c_str());
+  const RegionQuery<K, n> q(*s);
+  const auto pts = points_on_b<n>(32);
+  std::size_t i = 0;
+  row.region = cpu_per_call([&] { benchmark::DoNotOptimize(q.query(pts[i++ % pts.size()]).fraction); },
+                            budget / 4, runs);
+  return row;
+}
+
+std::string time_text(double seconds) {
+  char buf[32];
+  if (seconds >= 1)
+    std::snprintf(buf, sizeof buf, "%.2f s", seconds);
+  else if (seconds >= 1e-3)
+    std::snprintf(buf, sizeof buf, "%.3g ms", seconds * 1e3);
+  else
+    std::snprintf(buf, sizeof buf, "%.3g us", seconds * 1e6);
+  return buf;
+}
+
+// Runs f in a child limited to `budget` CPU seconds and 4 GiB; nullopt when
+// the child was stopped by the limit (or failed).
+template <class F>
+std::optional<SweepRow> in_child(F f, double budget, std::string& why) {
+  int fd[2];
+  if (pipe(fd) != 0) return std::nullopt;
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    const auto secs = static_cast<rlim_t>(budget + 0.999);
+    rlimit cpu{secs, secs + 2}, mem{rlim_t{4} << 30, rlim_t{4} << 30};
+    setrlimit(RLIMIT_CPU, &cpu);
+    setrlimit(RLIMIT_AS, &mem);
+    SweepRow row;
+    try {
+      row = f();
+    } catch (const std::bad_alloc&) {
+      _exit(3);
+    } catch (const std::exception& e) {
+      std::snprintf(row.verdict, sizeof row.verdict, "error %s", e.what());
+    }
+    const auto written = write(fd[1], &row, sizeof row);
+    _exit(written == static_cast<ssize_t>(sizeof row) ? 0 : 4);
+  }
+  close(fd[1]);
+  SweepRow row;
+  const auto got = read(fd[0], &row, sizeof row);
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && got == static_cast<ssize_t>(sizeof row)) return row;
+  why = WIFSIGNALED(status) ? "exceeded " + time_text(budget) + " CPU"
+                            : (WIFEXITED(status) && WEXITSTATUS(status) == 3 ? "exceeded 4 GiB" : "failed");
+  return std::nullopt;
+}
+
+template <class K, std::size_t n>
+void sweep_family(bool clustered, std::size_t cap, double budget) {
+  const char* dist = clustered ? "clustered" : "random";
+  bool stopped = false;
+  for (std::size_t m : {1, 2, 5, 10, 20, 50, 100, 200}) {
+    if (m > cap) break;
+    std::printf("| %zu | %s | %s | %zu |", n, dist, K::name, m);
+    if (stopped) {
+      std::printf(" not run (a smaller count exceeded) | | | | | | |\n");
+      continue;
+    }
+    std::string why;
+    const auto row = in_child([&] { return sweep_one<K, n>(m, clustered, budget); }, budget, why);
+    if (!row) {
+      std::printf(" %s | | | | | | |\n", why.c_str());
+      stopped = true;
+      continue;
+    }
+    std::printf(" %s (%zu) | %zu | %zu | %s | %s | %s | %s |\n", time_text(row->build).c_str(), row->builds,
+                row->inner, row->culled, time_text(row->decision).c_str(),
+                time_text(row->build + row->decision).c_str(), row->verdict, time_text(row->region).c_str());
+  }
+  std::fflush(stdout);
+}
+
+template <std::size_t n>
+void sweep_dimension(std::size_t cap, double budget) {
+  for (bool clustered : {false, true}) {
+    sweep_family<Double, n>(clustered, cap, budget);
+    sweep_family<Filtered, n>(clustered, cap, budget);
+    sweep_family<Exact, n>(clustered, cap, budget);
+  }
+}
+
+void sweep(std::size_t cap, double budget, const std::string& dims) {
+  std::printf("\nsweep: CPU time per configuration capped at %s\n", time_text(budget).c_str());
+  std::printf(
+      "| n | scene | kernel | occluders | build (CPU per call (calls)) | inner nodes | culled | decision |"
+      " `visible` = build + decision | verdict | `visible_region` per point |\n");
+  std::printf("| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: |\n");
+  if (dims.find('2') != std::string::npos) sweep_dimension<2>(cap, budget);
+  if (dims.find('3') != std::string::npos) sweep_dimension<3>(cap, budget);
+  if (dims.find('4') != std::string::npos) sweep_dimension<4>(cap, budget);
+  if (dims.find('5') != std::string::npos) sweep_dimension<5>(cap, budget);
+}
+
 template <class K, std::size_t n>
 void register_all(std::int64_t max_occ) {
   const std::string k = K::name;
   for (bool clustered : {false, true}) {
     const std::string dist = clustered ? "clustered" : "random";
     const std::string tail = "/n=" + std::to_string(n) + "/" + dist + "/" + k;
-    auto* b = benchmark::RegisterBenchmark(("build" + tail).c_str(),
-                                           [clustered](benchmark::State& s) { bm_build<K, n>(s, clustered, {}); });
-    auto* v = benchmark::RegisterBenchmark(("visible" + tail).c_str(),
-                                           [clustered](benchmark::State& s) { bm_visible<K, n>(s, clustered); });
-    auto* r = benchmark::RegisterBenchmark(("region" + tail).c_str(),
-                                           [clustered](benchmark::State& s) { bm_region<K, n>(s, clustered); });
-    for (std::int64_t m : {1, 10, 50, 100, 200})
+    auto* v = benchmark::RegisterBenchmark(
+        ("visible" + tail).c_str(), [clustered](benchmark::State& s) { bm_visible<K, n>(s, clustered); });
+    auto* r = benchmark::RegisterBenchmark(
+        ("region" + tail).c_str(), [clustered](benchmark::State& s) { bm_region<K, n>(s, clustered); });
+    for (std::int64_t m : {1, 2, 5, 10})
       if (m <= max_occ) {
-        b->Arg(m);
         v->Arg(m);
         r->Arg(m);
       }
-    b->Unit(benchmark::kMillisecond);
     v->Unit(benchmark::kMillisecond);
     r->Unit(benchmark::kMicrosecond);
   }
@@ -170,19 +348,25 @@ void register_all(std::int64_t max_occ) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto cap = static_cast<std::int64_t>(gen::env_u64("NVIS_VIS_BENCH_MAX", 200));
-  // Without skip_uncut every visible leaf gets every hyperplane, so the
-  // plain tree grows multiplicatively: small scenes only.
-  option_table<2>(std::min<std::int64_t>(cap, 6));
-  option_table<3>(std::min<std::int64_t>(cap, 6));
-  option_table<4>(std::min<std::int64_t>(cap, 3));
+  const auto cap = static_cast<std::size_t>(gen::env_u64("NVIS_VIS_BENCH_MAX", 200));
+  const double budget = static_cast<double>(gen::env_u64("NVIS_VIS_BENCH_BUDGET", 20));
+  const char* dims = std::getenv("NVIS_VIS_BENCH_DIMS");
+  if (gen::env_u64("NVIS_VIS_BENCH_OPTIONS", 1) != 0) {
+    // Without skip_uncut every visible leaf gets every hyperplane, so the
+    // plain tree grows multiplicatively: small scenes only.
+    option_table<2>(std::min<std::size_t>(cap, 6));
+    option_table<3>(std::min<std::size_t>(cap, 6));
+    option_table<4>(std::min<std::size_t>(cap, 3));
+  }
+  if (gen::env_u64("NVIS_VIS_BENCH_SWEEP", 1) != 0) sweep(cap, budget, dims && *dims ? dims : "2345");
   std::fflush(stdout);
-  register_all<Filtered, 3>(cap);
-  register_all<Double, 3>(cap);
-  register_all<Exact, 3>(std::min<std::int64_t>(cap, 50));
-  register_all<Filtered, 2>(cap);
-  register_all<Filtered, 4>(std::min<std::int64_t>(cap, 50));
-  register_all<Filtered, 5>(std::min<std::int64_t>(cap, 10));
+  const auto small = static_cast<std::int64_t>(std::min<std::size_t>(cap, 10));
+  register_all<Filtered, 3>(small);
+  register_all<Double, 3>(small);
+  register_all<Exact, 3>(small);
+  register_all<Filtered, 2>(small);
+  register_all<Filtered, 4>(std::min<std::int64_t>(small, 5));
+  register_all<Filtered, 5>(std::min<std::int64_t>(small, 2));
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
