@@ -3,20 +3,25 @@
 #   docs/bit-growth.svg          bits of exact vertices against chain length
 #   docs/stability-failures.svg  failure rate against degeneracy scale
 #   docs/stability-speed.svg     time per operation against failure rate
-# With --run it first rebuilds and reruns the programs that write the CSVs
-# (a few minutes; sizes from the NVIS_* variables those programs read).
-# NVIS_BUILD is the build directory (default build/pbench).
+# With --run it first rebuilds and reruns the programs that write the CSVs,
+# under nice, with sizes capped so that the whole regeneration takes about
+# 10 minutes on a loaded 2-core machine (the NVIS_* variables those programs
+# read override the caps). NVIS_BUILD is the build directory, configured
+# with -DNVIS_BUILD_BENCH=ON (default build/bench).
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${NVIS_BUILD:-$root/build/pbench}
+build=${NVIS_BUILD:-$root/build/bench}
 docs=$root/docs
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 if [ "${1:-}" = "--run" ]; then
-  cmake --build "$build" --target nvis-stability nvis-bit-growth
-  "$build/bench/stability/nvis-bit-growth" "$docs/bit-growth.csv"
-  "$build/bench/stability/nvis-stability" "$docs/stability.csv"
+  nice cmake --build "$build" --target nvis-stability nvis-bit-growth -j"${JOBS:-2}"
+  NVIS_BIT_CHAINS=${NVIS_BIT_CHAINS:-3} NVIS_MAX_VERTICES=${NVIS_MAX_VERTICES:-300} \
+    nice "$build/bench/stability/nvis-bit-growth" "$docs/bit-growth.csv"
+  NVIS_STAB_SCALES=${NVIS_STAB_SCALES:-1,8,16,24,32,40,44,48,52,56,60} NVIS_STAB_CASES=${NVIS_STAB_CASES:-100} \
+    NVIS_STAB_CHAINS=${NVIS_STAB_CHAINS:-2} NVIS_MAX_VERTICES=${NVIS_MAX_VERTICES:-150} \
+    nice "$build/bench/stability/nvis-stability" "$docs/stability.csv"
 fi
 
 # bit growth: per n and step, the largest bit length over the chains and
@@ -44,7 +49,7 @@ fi
 # failure rate per test, kernel and scale, over all n: one block per test,
 # columns k and one rate (%) per kernel.
 kernels="double mpfr106 mpfr212 filtered exact"
-tests="side stabs classify chain10 chain30"
+tests="side stabs classify chain10 chain30 nonmin30"
 for t in $tests; do
   awk -F, -v t="$t" -v kernels="$kernels" 'NR > 1 && $4 == t {
     cases[$3 "," $2] += $5; fail[$3 "," $2] += $6; ks[$3] = 1

@@ -9,9 +9,9 @@ set ylabel "failures (%)"
 set grid
 set key top left font ",9"
 set yrange [0:*]
-titles = "side stabs classify chain10 chain30"
-labels = "'side sign' 'stabs' 'minimal-polytope class' 'split chains of 10 (invalid)' 'split chains of 30 (invalid)'"
-do for [t=1:5] {
+titles = "side stabs classify chain10 chain30 nonmin30"
+labels = "'side sign' 'stabs' 'minimal-polytope class' 'split chains of 10 (invalid)' 'split chains of 30 (invalid)' 'non-minimal start, chains of 30 (invalid)'"
+do for [t=1:6] {
   set title word(labels, t)
   plot for [c=2:6] sprintf("%s/fail-%s.dat", dir, word(titles, t)) using 1:c with linespoints lw 2 pt c ps 0.6 title columnhead
 }

@@ -10,10 +10,10 @@ set logscale x
 set grid
 set key top right font ",9"
 set offsets 0, 0, 2, 2
-tests = "side stabs classify chain10 chain30"
-labels = "'side sign' 'stabs' 'minimal-polytope class' 'split (chains of 10)' 'split (chains of 30)'"
+tests = "side stabs classify chain10 chain30 nonmin30"
+labels = "'side sign' 'stabs' 'minimal-polytope class' 'split (chains of 10)' 'split (chains of 30)' 'split, non-minimal start (chains of 30)'"
 kernels = "double mpfr106 mpfr212 filtered exact"
-do for [t=1:5] {
+do for [t=1:6] {
   set title word(labels, t)
   plot for [k=1:5] sprintf("%s/speed-%s-%s.dat", dir, word(tests, t), word(kernels, k)) using 1:2 with points pt 7 ps 1 lc k title word(kernels, k), \
        for [k=1:5] sprintf("%s/speed-%s-%s.dat", dir, word(tests, t), word(kernels, k)) using 1:2:3 with labels offset 0.8,0.5 font ",8" tc lt k notitle

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "nvis/polytope/nonminimal_polytope.hpp"
 #include "nvis/polytope/validate.hpp"
 #include "stability/polytope_inputs.hpp"
 
@@ -22,16 +23,16 @@ namespace nvis::stab {
 inline constexpr std::size_t never = SIZE_MAX;
 
 struct ChainOutcome {
-  std::size_t failed_at = never;      // first step with an invalid polytope or an error
-  std::size_t mismatch_at = never;    // first step whose combinatorics differ from Exact's
-  std::vector<double> split_ns;       // time of each split
-  std::size_t final_vertices = 0;
+  std::size_t failed_at = never;            // first step with an invalid polytope or an error
+  std::size_t mismatch_at = never;          // first step whose combinatorics differ from Exact's
+  std::vector<double> split_ns;             // time of each split
+  std::vector<std::size_t> split_vertices;  // vertex count of each polytope split
 };
 
 template <class A, class B>
 bool same_combinatorics(const A& a, const B& b) {
-  return a.num_vertices() == b.num_vertices() && a.num_facets() == b.num_facets() && a.incidence() == b.incidence() &&
-         a.edges() == b.edges();
+  return a.num_vertices() == b.num_vertices() && a.num_facets() == b.num_facets() &&
+         a.incidence() == b.incidence() && a.edges() == b.edges();
 }
 
 // Certified kernels must pass the whole validator. A floating kernel's cut
@@ -61,11 +62,24 @@ bool valid_parts(const SplitResult<D, K>& r) {
   return true;
 }
 
+// Where a chain starts: the minimal polytope of the faces (Theorem 4), or
+// the non-minimal one of earlier work (the Theorem 3 half-spaces cut out of
+// a bounding simplex, nonminimal_polytope.hpp), which holds it; the same
+// splits follow on both.
+enum class Start { Minimal, NonMinimal };
+
+template <class K, std::size_t n>
+LineCone<K, n> start_cone(const bench::FacePoints<n>& f, Start start) {
+  if (start == Start::Minimal) return bench::minimal_cone<K, n>(f);
+  return nonminimal_polytope<K, n>(make_face<K, n>(f.a), make_face<K, n>(f.b)).front();
+}
+
 // Exact's replay: the followed polytope after each step (ref[0] is the
 // start); shorter than the chain if both parts of a split were empty.
 template <std::size_t n>
-std::vector<LineCone<Exact, n>> exact_replay(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& spec) {
-  std::vector<LineCone<Exact, n>> ref{bench::minimal_cone<Exact, n>(faces)};
+std::vector<LineCone<Exact, n>> exact_replay(const bench::FacePoints<n>& faces,
+                                             const bench::ChainSpec<n>& spec, Start start = Start::Minimal) {
+  std::vector<LineCone<Exact, n>> ref{start_cone<Exact, n>(faces, start)};
   for (const auto& s : spec) {
     auto next = bench::follow(split(ref.back(), flat_vec<Exact, n>(s.flat, 1)), s.side);
     if (!next) break;
@@ -76,32 +90,34 @@ std::vector<LineCone<Exact, n>> exact_replay(const bench::FacePoints<n>& faces, 
 
 template <class K, std::size_t n>
 void replay_steps(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& spec,
-                  const std::vector<LineCone<Exact, n>>& ref, ChainOutcome& out, std::size_t& step) {
+                  const std::vector<LineCone<Exact, n>>& ref, Start start, ChainOutcome& out,
+                  std::size_t& step) {
   using Clock = std::chrono::steady_clock;
-  std::optional<LineCone<K, n>> cur = bench::minimal_cone<K, n>(faces);
+  std::optional<LineCone<K, n>> cur = start_cone<K, n>(faces, start);
   if (!valid_cone(*cur)) out.failed_at = 0;
   if (!same_combinatorics(*cur, ref[0])) out.mismatch_at = 0;
   for (step = 1; step <= spec.size(); ++step) {
     const auto h = flat_vec<K, n>(spec[step - 1].flat, 1);
+    out.split_vertices.push_back(cur->num_vertices());
     const auto t0 = Clock::now();
     auto parts = split(*cur, h);
     out.split_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
     if (out.failed_at == never && !valid_parts(parts)) out.failed_at = step;
     cur = bench::follow(std::move(parts), spec[step - 1].side);
     const bool ref_has = step < ref.size();
-    if (out.mismatch_at == never && (!cur || !ref_has || !same_combinatorics(*cur, ref[step]))) out.mismatch_at = step;
+    if (out.mismatch_at == never && (!cur || !ref_has || !same_combinatorics(*cur, ref[step])))
+      out.mismatch_at = step;
     if (!cur) break;
   }
-  if (cur) out.final_vertices = cur->num_vertices();
 }
 
 template <class K, std::size_t n>
 ChainOutcome replay_checked(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& spec,
-                            const std::vector<LineCone<Exact, n>>& ref) {
+                            const std::vector<LineCone<Exact, n>>& ref, Start start = Start::Minimal) {
   ChainOutcome out;
   std::size_t step = 0;
   try {
-    replay_steps<K, n>(faces, spec, ref, out, step);
+    replay_steps<K, n>(faces, spec, ref, start, out, step);
   } catch (const std::exception&) {
     if (out.failed_at == never) out.failed_at = step;
     if (out.mismatch_at == never) out.mismatch_at = step;

@@ -14,6 +14,9 @@
 //
 // CSV (to the file given as the first argument, or stdout):
 //   n,kernel,log2_scale,test,cases,failures,mismatches,ns_per_op,mean_vertices
+// (for chains: ns_per_op is the time per split, mean_vertices the mean
+// vertex count of the polytopes split; tests chainL start from the minimal
+// polytope, nonminL from the non-minimal one, on the same L splits).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -43,12 +46,14 @@ struct Row {
 std::ostream* out_csv = &std::cout;
 
 void emit(const Row& r) {
-  *out_csv << r.n << "," << r.kernel << "," << r.k << "," << r.test << "," << r.cases << "," << r.failures << ","
-           << r.mismatches << "," << r.ns_per_op << "," << r.mean_vertices << "\n";
+  *out_csv << r.n << "," << r.kernel << "," << r.k << "," << r.test << "," << r.cases << "," << r.failures
+           << "," << r.mismatches << "," << r.ns_per_op << "," << r.mean_vertices << "\n";
   out_csv->flush();
 }
 
-double ns_since(Clock::time_point t0) { return std::chrono::duration<double, std::nano>(Clock::now() - t0).count(); }
+double ns_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::nano>(Clock::now() - t0).count();
+}
 
 // Answers of one kernel on all cases, timed; an exception is an answer
 // that differs from every real one.
@@ -130,7 +135,7 @@ template <std::size_t n>
 struct ChainCase {
   bench::FacePoints<n> faces;
   bench::ChainSpec<n> spec;
-  std::vector<LineCone<Exact, n>> ref;
+  std::vector<LineCone<Exact, n>> ref, nonmin_ref;  // Exact's replays from each start
 };
 
 // Two random simplices for n <= 4; the standard 4-simplices for n = 5 (two
@@ -140,30 +145,38 @@ std::vector<ChainCase<n>> make_chains(int k, std::size_t count) {
   std::vector<ChainCase<n>> out;
   const auto shape = n == 5 ? bench::Shape::Standard : bench::Shape::Random;
   for (std::size_t c = 0; c < count; ++c) {
-    const std::uint64_t seed = gen::env_u64("NVIS_SEED", 1) * 104729 + n * 1009 + static_cast<std::uint64_t>(k) * 31 + c;
-    ChainCase<n> cc{bench::face_pair<n>(shape, seed), {}, {}};
+    const std::uint64_t seed =
+        gen::env_u64("NVIS_SEED", 1) * 104729 + n * 1009 + static_cast<std::uint64_t>(k) * 31 + c;
+    ChainCase<n> cc{bench::face_pair<n>(shape, seed), {}, {}, {}};
     cc.spec = bench::make_chain<n>(bench::minimal_cone<Filtered, n>(cc.faces), 30, seed, std::ldexp(1.0, -k));
     cc.ref = stab::exact_replay<n>(cc.faces, cc.spec);
+    cc.nonmin_ref = stab::exact_replay<n>(cc.faces, cc.spec, stab::Start::NonMinimal);
     out.push_back(std::move(cc));
   }
   return out;
 }
 
+// Rows chain10/chain30 start from the minimal polytope, nonmin10/nonmin30
+// from the non-minimal one, on the same splits.
 template <class K, std::size_t n>
-void chain_rows(const std::vector<ChainCase<n>>& chains, int k) {
+void chain_rows(const std::vector<ChainCase<n>>& chains, int k, stab::Start start) {
   std::vector<stab::ChainOutcome> outs;
-  for (const auto& c : chains) outs.push_back(stab::replay_checked<K, n>(c.faces, c.spec, c.ref));
+  for (const auto& c : chains)
+    outs.push_back(stab::replay_checked<K, n>(c.faces, c.spec,
+                                              start == stab::Start::Minimal ? c.ref : c.nonmin_ref, start));
+  const std::string name = start == stab::Start::Minimal ? "chain" : "nonmin";
   for (std::size_t len : {10u, 30u}) {
-    Row r{n, K::name, k, "chain" + std::to_string(len)};
-    double ns = 0, splits = 0;
+    Row r{n, K::name, k, name + std::to_string(len)};
+    double ns = 0, splits = 0, vertices = 0;
     for (const auto& o : outs) {
       ++r.cases;
       r.failures += o.failed_at <= len;
       r.mismatches += o.mismatch_at <= len;
-      for (std::size_t i = 0; i < o.split_ns.size() && i < len; ++i) ns += o.split_ns[i], ++splits;
-      r.mean_vertices += static_cast<double>(o.final_vertices) / static_cast<double>(outs.size());
+      for (std::size_t i = 0; i < o.split_ns.size() && i < len; ++i)
+        ns += o.split_ns[i], vertices += static_cast<double>(o.split_vertices[i]), ++splits;
     }
     r.ns_per_op = splits > 0 ? ns / splits : 0;
+    r.mean_vertices = splits > 0 ? vertices / splits : 0;
     emit(r);
   }
 }
@@ -171,7 +184,8 @@ void chain_rows(const std::vector<ChainCase<n>>& chains, int k) {
 template <class K, std::size_t n>
 void kernel_rows(const Scale<n>& s, const std::vector<ChainCase<n>>& chains) {
   predicate_rows<K, n>(s);
-  chain_rows<K, n>(chains, s.k);
+  chain_rows<K, n>(chains, s.k, stab::Start::Minimal);
+  chain_rows<K, n>(chains, s.k, stab::Start::NonMinimal);
 }
 
 std::vector<int> scales() {
@@ -189,7 +203,8 @@ std::vector<int> scales() {
 template <std::size_t n>
 void dimension() {
   if (n > gen::env_u64("NVIS_MAX_N", 5)) return;
-  const std::size_t cases = gen::env_u64("NVIS_STAB_CASES", 200), chains = gen::env_u64("NVIS_STAB_CHAINS", 2);
+  const std::size_t cases = gen::env_u64("NVIS_STAB_CASES", 200),
+                    chains = gen::env_u64("NVIS_STAB_CHAINS", 2);
   for (int k : scales()) {
     const auto t0 = Clock::now();
     const Scale<n> s = make_scale<n>(k, cases);
