@@ -136,10 +136,10 @@ void known_fraction() {
 // open segments from p to A meet it in a set of measure zero: it hides
 // nothing (PROTOCOL.md: X is seen when the open segment PX misses every
 // occluder). Its boundary flats through p vanish on every line through p,
-// the degenerate branch of region.hpp, which decides them for p moved
-// towards B's centroid: that gives the limit of the region from points of B
-// near p, not the region from p, and hides a part of A (0.58 of it is seen
-// in n = 3). Open bug.
+// the degenerate branch of region.hpp. Regression: that branch decided them
+// for p moved towards B's centroid, the limit of the region from points of
+// B near p, where the occluder does hide a part of A (0.58 of A was seen in
+// n = 3 instead of all of it).
 template <class K, std::size_t n>
 void touching_hides_nothing() {
   INFO("n = " << n << ", kernel " << K::name);
@@ -173,7 +173,7 @@ TEST_CASE("exactly known fractions in every n") {
   known_fraction<Filtered, 5>();
 }
 
-TEST_CASE("an occluder with a vertex at the point hides nothing from it", "[.][open]") {
+TEST_CASE("an occluder with a vertex at the point hides nothing from it") {
   touching_hides_nothing<Filtered, 2>();
   touching_hides_nothing<Exact, 3>();
   touching_hides_nothing<Filtered, 4>();

@@ -8,9 +8,13 @@
 // piece's tree with a convex polytope of the chart, starting from the
 // piece's part of A, splitting it only at nodes whose hyperplane cuts it:
 // the work is proportional to the nodes visited. A node whose hyperplane
-// holds every line of the region (an occluder's flat through p) is decided
-// as for a point p' of B moved towards B's centroid c, where h . (x ^ p')
-// has the sign of h . (x ^ c).
+// holds every line of the region (a flat of occluder O through p, so p lies
+// in H_O) is decided for p moved within H_O across H_B, to p' = p + eps d:
+// the lines from A through p' meet H_O only at p', outside the clipped O'
+// (which lies on A's side of H_B), so O hides nothing from p, as the
+// protocol requires (the open segments from p meet H_O nowhere).
+// h . (x ^ p') has the sign of h . (x ^ d). Only if that vanishes too is
+// the node decided towards B's centroid c, by the sign of h . (x ^ c).
 //
 // RegionQuery precomputes the chart and the root regions once; query() is
 // const and allocates only its own data, so one RegionQuery serves many
@@ -22,6 +26,7 @@
 #include <vector>
 
 #include "nvis/geometry/stabs.hpp"
+#include "nvis/polytope/face_pair.hpp"
 #include "nvis/polytope/split.hpp"
 #include "nvis/visibility/bsp.hpp"
 #include "nvis/visibility/line_maps.hpp"
@@ -44,7 +49,8 @@ class RegionQuery {
 
   // `canonical`: round output vertices from exact values (rounded()), so
   // that every certified kernel prints the same doubles.
-  explicit RegionQuery(const VisibilityStructure<K, n>& s, bool canonical = false) : s_(s), canonical_(canonical) {
+  explicit RegionQuery(const VisibilityStructure<K, n>& s, bool canonical = false)
+      : s_(s), canonical_(canonical) {
     const auto a = rounded<K, n + 1>(s.shaft.ha, true);
     for (std::size_t k = 1; k < n; ++k)
       if (std::fabs(a[k]) > std::fabs(a[drop_])) drop_ = k;
@@ -76,7 +82,7 @@ class RegionQuery {
       if (ap == Sign::Zero ? piece.sigma_a < 0 : to_int(ap) != piece.sigma_a) continue;
       std::optional<Region> r = roots_[k];
       if (s_.shaft.cones_in_pair[piece.pair] > 1) r = clip_to_cone(*r, piece.cone, P);
-      if (r) descend(s_.roots[k], *r, P, seen);
+      if (r) descend(s_.roots[k], *r, P, piece.sigma_b, seen);
     }
     for (const auto& r : seen) {
       out.regions.push_back(lift(r));
@@ -95,7 +101,8 @@ class RegionQuery {
       const Sign t = detail::in_plane_side<K, n>(f.points, homogeneous<n>(p), B.off_plane);
       inside = inside && (t == Sign::Zero || to_int(t) == f.orientation);
     }
-    if (!inside) throw Error("point.not_on_face", "the point is not on face B, whose lines to A the structure holds");
+    if (!inside)
+      throw Error("point.not_on_face", "the point is not on face B, whose lines to A the structure holds");
   }
 
   // A covector or point of R^(n+1) in the chart (coordinate drop_ removed);
@@ -143,7 +150,30 @@ class RegionQuery {
     return r;
   }
 
-  void descend(std::uint32_t id, const Region& r, const HVec<K, n>& P, std::vector<Region>& seen) const {
+  // The direction d of H_O with sigma_b beta(d) < 0 (a point at infinity):
+  // minus sigma_b times the part of beta's normal orthogonal to omega's,
+  // |w|^2 b - (b . w) w, which is not zero since H_O is not parallel to
+  // H_B (else O would lie in H_B or miss the wedge, and be culled).
+  HVec<K, n> across_b(std::size_t occluder, int sigma_b) const {
+    return K::template apply<n + 1>(
+        [sigma_b](auto, const auto& w, const auto& b) {
+          using T = std::decay_t<decltype(w[0])>;
+          T ww(0), bw(0);
+          for (std::size_t i = 0; i < n; ++i) {
+            ww = ww + w[i] * w[i];
+            bw = bw + b[i] * w[i];
+          }
+          std::array<T, n + 1> d;
+          for (std::size_t i = 0; i < n; ++i)
+            d[i] = sigma_b > 0 ? T(bw * w[i] - ww * b[i]) : T(ww * b[i] - bw * w[i]);
+          d[n] = T(0);
+          return d;
+        },
+        hyperplane_covector<K, n>(s_.occluders[s_.sources[occluder].occluder]), s_.shaft.hb);
+  }
+
+  void descend(std::uint32_t id, const Region& r, const HVec<K, n>& P, int sigma_b,
+               std::vector<Region>& seen) const {
     const BspNode& node = s_.nodes[id];
     if (node.leaf()) {
       if (node.label == Label::Visible) seen.push_back(r);
@@ -153,14 +183,18 @@ class RegionQuery {
     ChartVec u = restricted(plane, P);
     Sides sd = sides_of<K, n>(u, r.vertices());
     if (!sd.positive && !sd.negative) {
+      u = restricted(plane, across_b(plane, sigma_b));
+      sd = sides_of<K, n>(u, r.vertices());
+    }
+    if (!sd.positive && !sd.negative) {
       u = restricted(plane, *centroid_);
       sd = sides_of<K, n>(u, r.vertices());
     }
-    if (!sd.negative) return descend(node.pos, r, P, seen);
-    if (!sd.positive) return descend(node.neg, r, P, seen);
+    if (!sd.negative) return descend(node.pos, r, P, sigma_b, seen);
+    if (!sd.positive) return descend(node.neg, r, P, sigma_b, seen);
     auto parts = split(r, u);
-    descend(node.pos, *parts.positive, P, seen);
-    descend(node.neg, *parts.negative, P, seen);
+    descend(node.pos, *parts.positive, P, sigma_b, seen);
+    descend(node.neg, *parts.negative, P, sigma_b, seen);
   }
 
   std::array<double, n + 1> full(const ChartVec& t) const {
@@ -229,7 +263,8 @@ class RegionQuery {
 };
 
 template <class K, std::size_t n>
-VisibleRegion<n> visible_region(const VisibilityStructure<K, n>& s, const Point<n>& p, bool canonical = false) {
+VisibleRegion<n> visible_region(const VisibilityStructure<K, n>& s, const Point<n>& p,
+                                bool canonical = false) {
   return RegionQuery<K, n>(s, canonical).query(p);
 }
 
