@@ -19,10 +19,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "nvis/polytope/split.hpp"
 #include "nvis/visibility/bsp.hpp"
+#include "nvis/visibility/cell_sides.hpp"
 #include "nvis/visibility/grassmann.hpp"
 #include "nvis/visibility/occluder_order.hpp"
 #include "nvis/visibility/plane_table.hpp"
@@ -116,7 +118,7 @@ class BspBuilder {
   Sides sides(const Cell& c, const Blocker<K, n>& b, std::size_t k, std::uint32_t leaf) const {
     if (leaf != none && same_[k])
       if (const int t = known_side(leaf, same_[k]->index) * same_[k]->sign) return Sides{t > 0, t < 0, true};
-    return sides_of<K, line_space_dim<n>>(b.planes[k], c.vertices());
+    return strict_sides<K, line_space_dim<n>>(b.planes[k], c.vertices());
   }
 
   // Bit 1: the cell may meet class +; bit 2: class -. Planes from k0 on;
@@ -132,57 +134,110 @@ class BspBuilder {
   }
 
   void insert(std::uint32_t leaf) {
-    if (!s_.options.skip_uncut) {
-      const auto [pos, neg] = split_leaf(leaf, 0);
-      chain(pos, 1, 1);
-      chain(neg, -1, 1);
-      return;
-    }
-    const int cls = classes(*s_.cells[leaf], *blocker_, 0, leaf);
-    if (cls == 0) {
-      visible_.push_back(leaf);
+    if (!s_.options.skip_uncut) return insert_plain(leaf);
+    const Cell& c = *s_.cells[leaf];
+    const int cls = classes(c, *blocker_, 0, leaf);
+    if (cls == 1 || cls == 2) {
+      const int sign = cls == 1 ? 1 : -1;
+      if (auto steps = trial(c, sign, 0, leaf)) return commit(leaf, sign, *steps);
     } else if (cls == 3) {
-      const auto [pos, neg] = split_leaf(leaf, 0);
-      chain(pos, 1, 1);
-      chain(neg, -1, 1);
-    } else {
-      chain(leaf, cls == 1 ? 1 : -1, 0);
-    }
-  }
-
-  // Keep the part of `leaf` on side `sign` of planes k0.. ; label it occluded.
-  void chain(std::uint32_t leaf, int sign, std::size_t k0) {
-    for (std::size_t k = k0; k < blocker_->planes.size(); ++k) {
-      if (s_.nodes[leaf].label == Label::Empty) return;
-      const Cell& c = *s_.cells[leaf];
-      if (s_.options.skip_uncut) {
-        if ((classes(c, *blocker_, k, leaf) & (sign > 0 ? 1 : 2)) == 0) return visible_.push_back(leaf);
-        const Sides sd = sides(c, *blocker_, k, leaf);
-        if (!(sign > 0 ? sd.negative : sd.positive)) continue;
+      auto r = split(c, plane_vec(0));
+      auto& pos = flipped(0) ? r.negative : r.positive;
+      auto& neg = flipped(0) ? r.positive : r.negative;
+      auto tp = pos ? trial(*pos, 1, 1, leaf) : std::nullopt,
+           tn = neg ? trial(*neg, -1, 1, leaf) : std::nullopt;
+      if (tp || tn) {
+        const auto [p, q] = attach(leaf, {0, std::move(r.positive), std::move(r.negative)});
+        tp ? commit(p, 1, *tp) : keep_visible(p);
+        tn ? commit(q, -1, *tn) : keep_visible(q);
+        return;
       }
-      const auto [pos, neg] = split_leaf(leaf, k);
-      const std::uint32_t keep = sign > 0 ? pos : neg, other = sign > 0 ? neg : pos;
-      if (s_.nodes[other].label == Label::Visible) visible_.push_back(other);
-      leaf = keep;
     }
-    if (s_.nodes[leaf].label != Label::Empty) s_.nodes[leaf].label = Label::Occluded;
+    visible_.push_back(leaf);
   }
 
-  // Make `leaf` an inner node on the blocker's plane k (stored once, so a
-  // copy of a stored plane splits by the stored one); returns its children
-  // on the positive and negative sides of plane k (an empty leaf for a
-  // missing part).
-  std::pair<std::uint32_t, std::uint32_t> split_leaf(std::uint32_t leaf, std::size_t k) {
-    const std::int32_t g = plane_index(k);
-    auto r = split(*s_.cells[leaf], s_.planes[std::size_t(g)]);
+  // Without skip_uncut: every hyperplane of the occluder becomes a node.
+  void insert_plain(std::uint32_t leaf) {
+    std::uint32_t part[2];
+    std::tie(part[0], part[1]) = attach(leaf, split_step(*s_.cells[leaf], 0));
+    for (int side = 0; side < 2; ++side) {
+      std::uint32_t at = part[side];
+      for (std::size_t k = 1; k < blocker_->planes.size() && s_.nodes[at].label != Label::Empty; ++k) {
+        const auto [pos, neg] = attach(at, split_step(*s_.cells[at], k));
+        keep_visible(side == 0 ? neg : pos);
+        at = side == 0 ? pos : neg;
+      }
+      if (s_.nodes[at].label != Label::Empty) s_.nodes[at].label = Label::Occluded;
+    }
+  }
+
+  // One split of a trial: the blocker's plane k and the two parts, on the
+  // positive and negative sides of the plane as stored (plane_vec).
+  struct Step {
+    std::size_t k;
+    std::optional<Cell> positive, negative;
+  };
+
+  Step split_step(const Cell& c, std::size_t k) const {
+    auto r = split(c, plane_vec(k));
+    return {k, std::move(r.positive), std::move(r.negative)};
+  }
+
+  // The splits that cut from `c` (a part of `leaf`'s cell) its part on side
+  // `sign` of planes k0.. (class `sign` of the blocker), or nullopt when that
+  // part is empty or holds no real line: then the occluder blocks a null set
+  // of the cell, and the cell is left whole instead of being fragmented into
+  // visible pieces for nothing.
+  std::optional<std::vector<Step>> trial(const Cell& c, int sign, std::size_t k0, std::uint32_t leaf) const {
+    std::vector<Step> steps;
+    steps.reserve(blocker_->planes.size());  // `part` points into it
+    const Cell* part = &c;
+    for (std::size_t k = k0; k < blocker_->planes.size(); ++k) {
+      if ((classes(*part, *blocker_, k, leaf) & (sign > 0 ? 1 : 2)) == 0) return std::nullopt;
+      const Sides sd = sides(*part, *blocker_, k, leaf);
+      if (!(sign > 0 ? sd.negative : sd.positive)) continue;
+      steps.push_back(split_step(*part, k));
+      const auto& kept = (sign > 0) != flipped(k) ? steps.back().positive : steps.back().negative;
+      if (!kept || (s_.options.prune && misses_grassmannian<K, n>(*kept))) return std::nullopt;
+      part = &*kept;
+    }
+    return steps;
+  }
+
+  // Make the trial's splits nodes below `leaf`; the part kept last is occluded.
+  void commit(std::uint32_t leaf, int sign, std::vector<Step>& steps) {
+    for (auto& step : steps) {
+      const auto [pos, neg] = attach(leaf, std::move(step));
+      keep_visible(sign > 0 ? neg : pos);
+      leaf = sign > 0 ? pos : neg;
+    }
+    s_.nodes[leaf].label = Label::Occluded;
+  }
+
+  void keep_visible(std::uint32_t leaf) {
+    if (s_.nodes[leaf].label == Label::Visible) visible_.push_back(leaf);
+  }
+
+  // The hyperplane that the blocker's plane k is stored as, and whether it
+  // is stored with the opposite orientation.
+  const LineVec<K, n>& plane_vec(std::size_t k) const {
+    return same_[k] ? s_.planes[same_[k]->index] : blocker_->planes[k];
+  }
+  bool flipped(std::size_t k) const { return same_[k] && same_[k]->sign < 0; }
+
+  // Make `leaf` an inner node on the step's plane, with the step's parts as
+  // children (an empty leaf for a missing part); returns the children on
+  // the positive and negative sides of the blocker's plane.
+  std::pair<std::uint32_t, std::uint32_t> attach(std::uint32_t leaf, Step step) {
+    const std::int32_t g = plane_index(step.k);
     s_.cells[leaf].reset();
-    const std::uint32_t pos = add_leaf(std::move(r.positive), leaf),
-                        neg = add_leaf(std::move(r.negative), leaf);
+    const std::uint32_t pos = add_leaf(std::move(step.positive), leaf),
+                        neg = add_leaf(std::move(step.negative), leaf);
     BspNode& node = s_.nodes[leaf];
     node.plane = g;
     node.pos = pos;
     node.neg = neg;
-    if (same_[k] && same_[k]->sign < 0) return {neg, pos};
+    if (flipped(step.k)) return {neg, pos};
     return {pos, neg};
   }
 
