@@ -3,25 +3,32 @@
 // random splits that really cut (stability/polytope_inputs.hpp), with PPL
 // and cddlib splitting the same polytopes in the same run as anchors.
 // PPL's and cdd's untimed set-up (copies, matrices) is excluded with
-// PauseTiming. Counters: the polytope's vertices, facets and edges (build), the mean
-// vertices and facets of the polytopes split (split).
+// PauseTiming. Counters: the polytope's vertices, facets and edges (build),
+// the mean vertices and facets of the polytopes split (split), and
+// "invalid", the fraction of the kernel's own splits with a part the
+// validator rejects (stab::valid_parts: for a floating kernel, all but the
+// exact-zero incidence check, which a rounded vertex always fails). "split_nonminimal" rows split the
+// non-minimal polytope of earlier work (nonminimal_polytope.hpp) of the same faces along the same chain.
 //
 // Sizes from the environment: NVIS_CHAIN (splits per chain, default 20),
 // NVIS_MAX_N (largest dimension, default 5), NVIS_CDD_MAX_N (largest
 // dimension given to cddlib, default 3: it does not finish from n = 4 on),
-// NVIS_RANDOM5 (1 to include two random 4-simplices, about 16,000 facets).
+// NVIS_RANDOM5 (1 to include two random 4-simplices, about 16,000 facets),
+// NVIS_NONMINIMAL (0 to leave out the non-minimal rows).
 //
 // bench-link: ppl gmpxx gmp cddgmp
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <map>
 #include <optional>
-#include <cstdio>
 #include <string>
 #include <utility>
 
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/kernels/mpfr.hpp"
+#include "nvis/polytope/nonminimal_polytope.hpp"
+#include "stability/chains.hpp"
 #include "stability/cpu_table.hpp"
 #include "stability/polytope_inputs.hpp"
 #include "stability/ppl_cdd.hpp"
@@ -31,7 +38,9 @@ namespace {
 using namespace nvis;
 using bench::Shape;
 
-std::size_t chain_length() { return gen::env_u64("NVIS_CHAIN", 20); }
+std::size_t chain_length() {
+  return gen::env_u64("NVIS_CHAIN", 20);
+}
 
 // The inputs of one (n, shape): the faces and the recorded chain, made once.
 template <std::size_t n>
@@ -75,22 +84,36 @@ void bm_build(benchmark::State& state, Shape s) {
   state.counters["edges"] = static_cast<double>(e);
 }
 
-// The cones of a kernel's replay of the chain: cones[i] is split by hs[i].
+// The cones of a kernel's replay of the chain: cones[i] is split by hs[i];
+// invalid: how many of those splits gave a part the validator rejects.
 template <class K, std::size_t n>
 struct Replay {
   std::vector<LineCone<K, n>> cones;
   std::vector<LineVec<K, n>> hs;
+  std::size_t invalid = 0;
 };
 
+// The polytope a chain starts from: the minimal one, or the non-minimal one
+// of earlier work for the same faces (it contains the minimal one, so the
+// chain's hyperplanes, through interior points of the minimal polytope, cut
+// it too).
 template <class K, std::size_t n>
-Replay<K, n> replay(Shape s) {
+LineCone<K, n> start_cone(const bench::FacePoints<n>& f, bool minimal) {
+  if (minimal) return bench::minimal_cone<K, n>(f);
+  return nonminimal_polytope<K, n>(make_face<K, n>(f.a), make_face<K, n>(f.b)).front();
+}
+
+template <class K, std::size_t n>
+Replay<K, n> replay(Shape s, bool minimal = true) {
   const auto& in = inputs<n>(s);
   Replay<K, n> r;
-  std::optional<LineCone<K, n>> cur = bench::minimal_cone<K, n>(in.faces);
+  std::optional<LineCone<K, n>> cur = start_cone<K, n>(in.faces, minimal);
   for (const auto& step : in.chain) {
     r.cones.push_back(*cur);
     r.hs.push_back(flat_vec<K, n>(step.flat, 1));
-    cur = bench::follow(split(*cur, r.hs.back()), step.side);
+    auto parts = split(*cur, r.hs.back());
+    r.invalid += stab::valid_parts(parts) ? 0 : 1;
+    cur = bench::follow(std::move(parts), step.side);
     if (!cur) break;
   }
   return r;
@@ -99,20 +122,28 @@ Replay<K, n> replay(Shape s) {
 template <class Cones>
 void size_counters(benchmark::State& state, const Cones& cones) {
   double v = 0, f = 0;
-  for (const auto& c : cones) v += static_cast<double>(c.num_vertices()), f += static_cast<double>(c.num_facets());
+  for (const auto& c : cones)
+    v += static_cast<double>(c.num_vertices()), f += static_cast<double>(c.num_facets());
   const double m = cones.empty() ? 1 : static_cast<double>(cones.size());
   state.counters["vertices"] = v / m;
   state.counters["facets"] = f / m;
   state.counters["splits"] = static_cast<double>(cones.size());
 }
 
+template <class K, std::size_t n>
+void replay_counters(benchmark::State& state, const Replay<K, n>& r) {
+  size_counters(state, r.cones);
+  state.counters["invalid"] =
+      r.cones.empty() ? 0 : static_cast<double>(r.invalid) / static_cast<double>(r.cones.size());
+}
+
 // One split per iteration, walking the chain from its start: the polytope
 // split at step i is the part this kernel itself produced at step i-1.
 template <class K, std::size_t n>
-void bm_split(benchmark::State& state, Shape s) {
+void bm_split(benchmark::State& state, Shape s, bool minimal) {
   Replay<K, n> r;
   try {
-    r = replay<K, n>(s);
+    r = replay<K, n>(s, minimal);
   } catch (const Error& err) {
     return state.SkipWithError(err.what());
   }
@@ -131,7 +162,7 @@ void bm_split(benchmark::State& state, Shape s) {
       cur = &*held;
     }
   }
-  size_counters(state, r.cones);
+  replay_counters(state, r);
 }
 
 template <std::size_t n>
@@ -181,7 +212,11 @@ template <class K, std::size_t n>
 void register_kernel(Shape s) {
   const std::string tail = "/n=" + std::to_string(n) + "/" + bench::to_string(s) + "/" + K::name;
   benchmark::RegisterBenchmark(("build" + tail).c_str(), bm_build<K, n>, s)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark(("split" + tail).c_str(), bm_split<K, n>, s)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(("split" + tail).c_str(), bm_split<K, n>, s, true)
+      ->Unit(benchmark::kMicrosecond);
+  if (gen::env_u64("NVIS_NONMINIMAL", 1))
+    benchmark::RegisterBenchmark(("split_nonminimal" + tail).c_str(), bm_split<K, n>, s, false)
+        ->Unit(benchmark::kMicrosecond);
 }
 
 template <std::size_t n>
@@ -236,8 +271,8 @@ int main(int argc, char** argv) {
   register_dimension<3>();
   register_dimension<4>();
   register_dimension<5>();
-  nvis::bench::CpuTable reporter({"double", "filtered", "exact", "mpfr106", "mpfr212", "ppl", "cdd"}, "double", "filtered",
-                                 {"ppl", "cdd"}, csv);
+  nvis::bench::CpuTable reporter({"double", "filtered", "exact", "mpfr106", "mpfr212", "ppl", "cdd"},
+                                 "double", "filtered", {"ppl", "cdd"}, csv);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;
