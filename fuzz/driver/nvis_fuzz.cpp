@@ -17,16 +17,18 @@ namespace {
 
 struct Options {
   unsigned long long seed = 1, cases = 1000;
-  double max_seconds = 0;  // 0: no time limit
-  long long only_case = -1;  // --case C: run only case C (to replay a failure)
-  bool trace = false;        // --trace on: name each case on stderr before it runs
+  double max_seconds = 0;                      // 0: no time limit
+  long long only_case = -1;                    // --case C: run only case C (to replay a failure)
+  bool trace = false;                          // --trace on: name each case on stderr before it runs
   unsigned families = nvis::fuzz::kCertified;  // --double-polytopes on adds Double's polytopes
   std::vector<std::size_t> dims{2, 3, 4, 5};
 };
 
 [[noreturn]] void usage() {
-  std::fprintf(stderr, "usage: nvis-fuzz [--seed S] [--cases N] [--dim 2|3|4|5|all] [--max-seconds T] [--case C] [--trace on]\n"
-               "                 [--double-polytopes on]\n");
+  std::fprintf(stderr,
+               "usage: nvis-fuzz [--seed S] [--cases N] [--dim 2|3|4|5|all] [--max-seconds T] [--case C] "
+               "[--trace on]\n"
+               "                 [--double-polytopes on] [--visibility on|only]\n");
   std::exit(2);
 }
 
@@ -37,15 +39,28 @@ Options parse(int argc, char** argv) {
     if (i + 1 >= argc) usage();
     const std::string v = argv[++i];
     try {
-      if (a == "--seed") o.seed = std::stoull(v);
-      else if (a == "--cases") o.cases = std::stoull(v);
-      else if (a == "--max-seconds") o.max_seconds = std::stod(v);
-      else if (a == "--case") o.only_case = std::stoll(v);
-      else if (a == "--trace") o.trace = v == "on";
-      else if (a == "--double-polytopes" && v == "on") o.families |= nvis::fuzz::kDoublePolytopes;
-      else if (a == "--dim" && v == "all") o.dims = {2, 3, 4, 5};
-      else if (a == "--dim" && v.size() == 1 && v[0] >= '2' && v[0] <= '5') o.dims = {std::size_t(v[0] - '0')};
-      else usage();
+      if (a == "--seed")
+        o.seed = std::stoull(v);
+      else if (a == "--cases")
+        o.cases = std::stoull(v);
+      else if (a == "--max-seconds")
+        o.max_seconds = std::stod(v);
+      else if (a == "--case")
+        o.only_case = std::stoll(v);
+      else if (a == "--trace")
+        o.trace = v == "on";
+      else if (a == "--double-polytopes" && v == "on")
+        o.families |= nvis::fuzz::kDoublePolytopes;
+      else if (a == "--visibility" && v == "on")
+        o.families |= nvis::fuzz::kVisibility;
+      else if (a == "--visibility" && v == "only")
+        o.families = nvis::fuzz::kVisibility;
+      else if (a == "--dim" && v == "all")
+        o.dims = {2, 3, 4, 5};
+      else if (a == "--dim" && v.size() == 1 && v[0] >= '2' && v[0] <= '5')
+        o.dims = {std::size_t(v[0] - '0')};
+      else
+        usage();
     } catch (const std::exception&) {
       usage();
     }
@@ -55,7 +70,8 @@ Options parse(int argc, char** argv) {
 
 void print(const char* title, const std::map<std::string, std::uint64_t>& counts) {
   std::printf("%s\n", title);
-  for (const auto& [name, count] : counts) std::printf("  %-28s %llu\n", name.c_str(), (unsigned long long)count);
+  for (const auto& [name, count] : counts)
+    std::printf("  %-28s %llu\n", name.c_str(), (unsigned long long)count);
 }
 
 }  // namespace
@@ -77,7 +93,8 @@ int main(int argc, char** argv) {
       nvis::fuzz::Source src(o.seed * 0x100000001b3ull + c * 8 + n);
       const std::size_t before = rep.failures().size();
       nvis::fuzz::run_case(n, src, rep, o.families);
-      if (rep.failures().size() > before) std::printf("failing case: --seed %llu, n = %zu, case %llu\n", o.seed, n, c);
+      if (rep.failures().size() > before)
+        std::printf("failing case: --seed %llu, n = %zu, case %llu\n", o.seed, n, c);
     }
     std::printf("n = %zu: %llu cases\n", n, c);
   }

@@ -3,5 +3,5 @@
 #include "targets/target.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return nvis::fuzz::run_target(data, size, nvis::fuzz::kDoublePolytopes);
+  return nvis::fuzz::run_target<nvis::fuzz::kDoublePolytopes>(data, size);
 }

@@ -2,5 +2,5 @@
 #include "targets/target.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return nvis::fuzz::run_target(data, size, nvis::fuzz::kPredicates);
+  return nvis::fuzz::run_target<nvis::fuzz::kPredicates>(data, size);
 }

@@ -10,8 +10,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
-  static constexpr nvis::query::Kernel kKernels[] = {nvis::query::Kernel::Double, nvis::query::Kernel::Filtered,
-                                                     nvis::query::Kernel::Exact};
+  static constexpr nvis::query::Kernel kKernels[] = {
+      nvis::query::Kernel::Double, nvis::query::Kernel::Filtered, nvis::query::Kernel::Exact};
   const std::string line(reinterpret_cast<const char*>(data + 1), size - 1);
   const std::string answer = nvis::query::answer_line(line, kKernels[data[0] % 3]);
   if (answer.empty() || answer.front() != '{' || answer.find('\n') != std::string::npos) {

@@ -9,12 +9,13 @@
 
 namespace nvis::fuzz {
 
-inline int run_target(const std::uint8_t* data, std::size_t size, unsigned families) {
+template <unsigned Families>
+int run_target(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   Source src(data + 1, size - 1);
   Report rep;
   rep.abort_on_failure(true);
-  run_case(2 + data[0] % 4, src, rep, families);
+  run_case<Families>(2 + data[0] % 4, src, rep, Families);
   return 0;
 }
 

@@ -1,0 +1,205 @@
+#pragma once
+// Global visibility (issue 5, Sect. 3) on random and degenerate scenes
+// (gen_scenes.hpp): Filtered must build Exact's BSP tree (the same nodes,
+// hyperplane sources, leaf labels and counts) and give Exact's `visibility`
+// answer, or fail with the same rule; every witness of either is checked
+// exactly by an independent judge of the segment between the line's points
+// on H_A and H_B; the answer must not depend on the build options (culling,
+// skipping uncut cells, pruning). Double is counted where it differs or
+// gives a witness the judge rejects.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "nvis/geometry/stabs.hpp"
+#include "nvis/visibility/visibility.hpp"
+#include "nvis_fuzz/compare.hpp"
+#include "nvis_fuzz/format.hpp"
+#include "nvis_fuzz/gen_scenes.hpp"
+
+namespace nvis::fuzz {
+
+template <class K, std::size_t n>
+struct VisOutcome {
+  std::optional<VisibilityStructure<K, n>> s;  // when the build succeeded
+  std::optional<VisibilityAnswer<n>> answer;
+  std::string rule;  // the error's rule, when building or answering threw
+};
+
+template <std::size_t n>
+std::vector<std::vector<Point<n>>> occluder_points(const SceneInput<n>& in) {
+  std::vector<std::vector<Point<n>>> out;
+  for (const auto& o : in.occluders) out.push_back(o.pts);
+  return out;
+}
+
+template <class K, std::size_t n>
+VisOutcome<K, n> run_visibility(const SceneInput<n>& in, BuildOptions o) {
+  VisOutcome<K, n> out;
+  try {
+    out.s = build_visibility<K, n>(in.a.pts, in.b.pts, occluder_points<n>(in), o);
+    out.answer = visibility(*out.s);
+  } catch (const Error& e) {
+    out.rule = e.rule();
+  } catch (const std::exception& e) {
+    out.rule = std::string("unexpected: ") + e.what();
+  }
+  return out;
+}
+
+// The affine side of the homogeneous point x against the covector h: the
+// sign of h . x times the sign of x's homogeneous coordinate, which does not
+// depend on the positive factors the kernel scales vectors by.
+template <std::size_t n>
+int affine_side(const HVec<Exact, n>& h, const HVec<Exact, n>& x) {
+  return static_cast<int>(Exact::sign_dot(h, x)) * static_cast<int>(sign_of_coordinate<Exact, n + 1>(x, n));
+}
+
+// The independent judge of a witness line through a and b: 0 visible, 1
+// occluded, -1 neither (not stabbing both faces' interiors, or grazing an
+// occluder's boundary between the faces: a line strictly inside a cell can
+// do neither). An occluder blocks the line's segment from H_A to H_B when the
+// line stabs its interior and the segment's ends lie strictly on opposite
+// sides of its hyperplane.
+template <std::size_t n>
+int judge_witness(const Segment<n>& w, const Face<n>& A, const Face<n>& B, const std::vector<Face<n>>& occ) {
+  if (stabs<Exact, n>(w.a, w.b, A) != Stab::Interior || stabs<Exact, n>(w.a, w.b, B) != Stab::Interior)
+    return -1;
+  const auto l = line_vec<Exact, n>(homogeneous<n>(w.a), homogeneous<n>(w.b));
+  const auto xa = meet_point<Exact, n>(l, hyperplane_covector<Exact, n>(A));
+  const auto xb = meet_point<Exact, n>(l, hyperplane_covector<Exact, n>(B));
+  bool graze = false;
+  for (const auto& o : occ) {
+    const Stab st = stabs<Exact, n>(w.a, w.b, o);
+    if (st == Stab::Miss || st == Stab::InPlane) continue;
+    const auto ho = hyperplane_covector<Exact, n>(o);
+    if (affine_side<n>(ho, xa) * affine_side<n>(ho, xb) >= 0) continue;
+    if (st == Stab::Interior) return 1;
+    graze = true;
+  }
+  return graze ? -1 : 0;
+}
+
+// Whether the answer's witnesses are right: a visible one judged visible, an
+// occluded one occluded, and present exactly as the answer says.
+template <class K, std::size_t n>
+bool witnesses_hold(const VisOutcome<K, n>& v, const VisOutcome<Exact, n>& judge_scene) {
+  const auto& s = *judge_scene.s;
+  const auto& r = *v.answer;
+  if (r.visible.has_value() != (r.visibility != Visibility::None)) return false;
+  if (r.occluded.has_value() != (r.visibility != Visibility::Full)) return false;
+  if (r.visible && judge_witness<n>(*r.visible, s.shaft.A, s.shaft.B, s.occluders) != 0) return false;
+  if (r.occluded && judge_witness<n>(*r.occluded, s.shaft.A, s.shaft.B, s.occluders) != 1) return false;
+  return true;
+}
+
+template <class K, std::size_t n>
+LineVec<Exact, n> exact_of(const LineVec<K, n>& v) {
+  if constexpr (std::is_same_v<K, Exact>)
+    return v;
+  else
+    return K::exact(v);
+}
+
+// Two hyperplanes of the line space equal up to a positive factor, decided
+// exactly (every 2x2 minor zero, positive dot product).
+template <std::size_t n>
+bool same_plane(const LineVec<Exact, n>& a, const LineVec<Exact, n>& b) {
+  constexpr std::size_t D = line_space_dim<n>;
+  for (std::size_t i = 0; i < D; ++i)
+    for (std::size_t j = i + 1; j < D; ++j)
+      if (Exact::sign_apply(
+              [i, j](auto, const auto& x, const auto& y) {
+                using T = std::decay_t<decltype(x[0])>;
+                return T(x[i] * y[j] - x[j] * y[i]);
+              },
+              a, b) != Sign::Zero)
+        return false;
+  return Exact::sign_dot(a, b) == Sign::Positive;
+}
+
+// The same tree: the same nodes (children, leaf labels) splitting by the
+// same hyperplanes (compared exactly when both kernels are certified; plane
+// numbers may differ, since the builder's table of shared planes finds
+// copies by a hash of rounded doubles, which Filtered and Exact round
+// differently), and the same node and cull counts.
+template <class K1, class K2, std::size_t n>
+bool same_tree(const VisibilityStructure<K1, n>& x, const VisibilityStructure<K2, n>& y) {
+  if (x.nodes.size() != y.nodes.size() || x.roots != y.roots) return false;
+  for (std::size_t i = 0; i < x.nodes.size(); ++i) {
+    const BspNode &p = x.nodes[i], &q = y.nodes[i];
+    if (p.leaf() != q.leaf() || p.label != q.label || (!p.leaf() && (p.pos != q.pos || p.neg != q.neg)))
+      return false;
+    if constexpr (K1::certified && K2::certified)
+      if (!p.leaf() && !same_plane<n>(exact_of<K1, n>(x.planes[p.plane]), exact_of<K2, n>(y.planes[q.plane])))
+        return false;
+  }
+  const BuildStats &a = x.stats, &b = y.stats;
+  return a.culled_empty == b.culled_empty && a.culled_shaft == b.culled_shaft &&
+         a.inner_nodes == b.inner_nodes && a.leaves == b.leaves && a.visible_leaves == b.visible_leaves &&
+         a.occluded_leaves == b.occluded_leaves && a.empty_leaves == b.empty_leaves;
+}
+
+template <std::size_t n>
+std::string describe_scene(const SceneInput<n>& in, BuildOptions o) {
+  std::string s = "A " + hex(in.a.pts) + " B " + hex(in.b.pts);
+  for (std::size_t i = 0; i < in.occluders.size(); ++i)
+    s += " O" + std::to_string(i) + " (" + in.kinds[i] + ") " + hex(in.occluders[i].pts);
+  return s + " options cull " + std::to_string(o.cull) + " skip_uncut " + std::to_string(o.skip_uncut) +
+         " prune " + std::to_string(o.prune);
+}
+
+template <std::size_t n>
+std::string outcome_name(const std::string& rule, const std::optional<VisibilityAnswer<n>>& a) {
+  return a ? std::string(to_string(a->visibility)) : rule;
+}
+
+template <std::size_t n>
+void check_double_visibility(Report& rep, const SceneInput<n>& in, BuildOptions o,
+                             const VisOutcome<Exact, n>& e) {
+  const auto d = run_visibility<Double, n>(in, o);
+  const std::string check = named<n>("visibility");
+  if (d.s && e.s && !same_tree(*d.s, *e.s)) rep.double_disagrees(check + "/tree");
+  if (d.rule != e.rule) return rep.double_disagrees(check + "/outcome");
+  if (!e.answer) return;
+  if (d.answer->visibility != e.answer->visibility) rep.double_disagrees(check + "/answer");
+  if (!witnesses_hold(d, e)) rep.double_disagrees(check + "/witness");
+}
+
+template <std::size_t n>
+void check_visibility(Source& src, Report& rep, const Pool<n>& pool) {
+  const SceneInput<n> in = random_scene<n>(src, pool);
+  BuildOptions o;
+  o.cull = !src.chance(4);
+  o.skip_uncut = !src.chance(4);
+  o.prune = !src.chance(4);
+  const std::string check = named<n>("visibility"), desc = describe_scene<n>(in, o);
+  rep.ran(check);
+  rep.trace_input(check, desc);
+  const auto e = run_visibility<Exact, n>(in, o);
+  const auto f = run_visibility<Filtered, n>(in, o);
+  if (e.s.has_value() != f.s.has_value() || (e.s && !same_tree(*e.s, *f.s)))
+    rep.fail(check, "BSP trees differ on " + desc);
+  if (e.rule != f.rule || e.rule.starts_with("unexpected"))
+    return rep.fail(check, "outcomes differ (exact " + outcome_name<n>(e.rule, e.answer) + ", filtered " +
+                               outcome_name<n>(f.rule, f.answer) + ") on " + desc);
+  check_double_visibility<n>(rep, in, o, e);
+  if (!e.answer) return rep.ran(check + "/" + e.rule);
+  rep.ran(check + "/" + std::string(to_string(e.answer->visibility)));
+  if (f.answer->visibility != e.answer->visibility)
+    rep.fail(check, "answers differ (exact " + outcome_name<n>(e.rule, e.answer) + ", filtered " +
+                        outcome_name<n>(f.rule, f.answer) + ") on " + desc);
+  if (!witnesses_hold(e, e)) rep.fail(check, "an exact witness is wrong on " + desc);
+  if (!witnesses_hold(f, e)) rep.fail(check, "a filtered witness is wrong on " + desc);
+  // The answer is a property of the scene, not of how the tree was built.
+  if (o.cull && o.skip_uncut && o.prune) return;
+  rep.ran(check + "/options");
+  const auto plain = run_visibility<Exact, n>(in, BuildOptions{});
+  if (plain.rule != e.rule || plain.answer->visibility != e.answer->visibility)
+    rep.fail(check, "the answer depends on the build options (" + outcome_name<n>(plain.rule, plain.answer) +
+                        " with all on) on " + desc);
+}
+
+}  // namespace nvis::fuzz
