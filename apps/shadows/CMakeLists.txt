@@ -31,3 +31,9 @@ add_executable(nvis_shadows_standalone EXCLUDE_FROM_ALL standalone.cpp command.c
 set_target_properties(nvis_shadows_standalone PROPERTIES OUTPUT_NAME nvis-shadows RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(nvis_shadows_standalone PRIVATE nvis_shadows CLI11::CLI11)
 nvis_warnings(nvis_shadows_standalone)
+
+# Node counts with and without the builder's economies (docs/visibility.md).
+add_executable(nvis_node_counts EXCLUDE_FROM_ALL node_counts.cpp)
+set_target_properties(nvis_node_counts PROPERTIES OUTPUT_NAME nvis-node-counts RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(nvis_node_counts PRIVATE nvis_shadows)
+nvis_warnings(nvis_node_counts)
