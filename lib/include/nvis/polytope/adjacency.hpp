@@ -47,8 +47,11 @@ class AdjacencyTest {
     common_.clear();
     for (std::size_t i = 0; i < cw; ++i)
       for (std::uint64_t x = ca[i] & cb[i]; x; x &= x - 1) common_.push_back(i * 64 + countr_zero64(x));
+    const std::size_t m = constraints_of_.rows();
     for (std::size_t i = 0; i < rays_on_.words(); ++i) {
-      std::uint64_t x = ~std::uint64_t{0};
+      // Start from the rays of word i (with no common constraint every ray
+      // is on all of them).
+      std::uint64_t x = m >= 64 * (i + 1) ? ~std::uint64_t{0} : (std::uint64_t{1} << (m % 64)) - 1;
       for (std::size_t c : common_)
         if (!(x &= rays_on_.row(c)[i])) break;
       // With no common constraint (D = 2) nothing clears the padding bits

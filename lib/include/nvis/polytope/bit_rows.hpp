@@ -25,12 +25,15 @@ constexpr std::size_t countr_zero64(std::uint64_t x) {
 
 class BitRows {
  public:
-  BitRows(std::size_t rows, std::size_t width) : words_((width + 63) / 64), w_(rows * words_, 0) {}
+  BitRows(std::size_t rows, std::size_t width)
+      : rows_(rows), words_((width + 63) / 64), w_(rows * words_, 0) {}
+  std::size_t rows() const { return rows_; }
   void set(std::size_t r, std::size_t bit) { w_[r * words_ + bit / 64] |= std::uint64_t{1} << (bit % 64); }
   const std::uint64_t* row(std::size_t r) const { return w_.data() + r * words_; }
   std::size_t words() const { return words_; }
 
  private:
+  std::size_t rows_;
   std::size_t words_;
   std::vector<std::uint64_t> w_;
 };
