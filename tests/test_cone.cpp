@@ -158,3 +158,14 @@ TEST_CASE("combinatorial_edges is the adjacency test's definition") {
       CHECK(combinatorial_edges(on, among, min_common) == expect);
     }
 }
+
+// Regression: with no common constraint (early double-description steps,
+// where min_common = pointed dimension - 2 = 0) the word-wise test started
+// from all-ones words, so bits past the last ray counted as third rays and
+// two lone rays were never adjacent; minimal_polytope then lost facets.
+TEST_CASE("two rays with no common constraint and no third ray are adjacent") {
+  const std::vector<IndexSet> on{IndexSet(4), IndexSet(4)};
+  CHECK(combinatorial_edges(on, {0, 1}, 0) == std::vector<Edge>{{0, 1}});
+  const std::vector<IndexSet> three{IndexSet(4), IndexSet(4), IndexSet(4)};
+  CHECK(combinatorial_edges(three, {0, 1, 2}, 0).empty());
+}
