@@ -28,7 +28,6 @@ class AdjacencyTest {
                 std::size_t num_constraints, std::size_t min_common)
       : constraints_of_(among.size(), num_constraints),
         rays_on_(num_constraints, among.size()),
-        m_(among.size()),
         min_common_(min_common) {
     for (std::size_t i = 0; i < among.size(); ++i)
       on[among[i]].for_each([&](std::size_t c) {
@@ -54,9 +53,6 @@ class AdjacencyTest {
       std::uint64_t x = m >= 64 * (i + 1) ? ~std::uint64_t{0} : (std::uint64_t{1} << (m % 64)) - 1;
       for (std::size_t c : common_)
         if (!(x &= rays_on_.row(c)[i])) break;
-      // With no common constraint (D = 2) nothing clears the padding bits
-      // past the m rays; they are no rays.
-      if (i + 1 == rays_on_.words() && m_ % 64) x &= (std::uint64_t{1} << (m_ % 64)) - 1;
       if (a / 64 == i) x &= ~(std::uint64_t{1} << (a % 64));
       if (b / 64 == i) x &= ~(std::uint64_t{1} << (b % 64));
       if (x) return false;
@@ -66,7 +62,7 @@ class AdjacencyTest {
 
  private:
   BitRows constraints_of_, rays_on_;
-  std::size_t m_, min_common_;
+  std::size_t min_common_;
   std::vector<std::size_t> common_;
 };
 
