@@ -3,6 +3,7 @@
 // exactly, and random segments judged independently against the leaves.
 #include <catch2/catch.hpp>
 #include <random>
+#include <string>
 
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/locate.hpp"
@@ -40,27 +41,29 @@ template <class K, std::size_t n>
 void hand_built() {
   const Pts<n> A = vis_test::slab_face<n>(0, 1, 0), B = vis_test::slab_face<n>(0, 1, 1);
   const double big = 3;
-  INFO("n = " << n << ", kernel " << K::name);
-  SECTION("zero occluders: full") {
+  // Catch tells sections apart by name and line, so a second call of this
+  // template in one test case would skip them all: the name carries n and K.
+  const std::string at = " (n = " + std::to_string(n) + ", " + K::name + ")";
+  SECTION(std::string("zero occluders: full") + at) {
     CHECK(answer<K, n>(A, B, {}) == Visibility::Full);
   }
-  SECTION("an occluder covering the shaft: none") {
+  SECTION(std::string("an occluder covering the shaft: none") + at) {
     CHECK(answer<K, n>(A, B, {vis_test::slab_face<n>(-big, big, 0.5)}) == Visibility::None);
   }
-  SECTION("a small occluder in the middle: partial") {
+  SECTION(std::string("a small occluder in the middle: partial") + at) {
     CHECK(answer<K, n>(A, B, {vis_test::slab_face<n>(0.4, 0.5, 0.5)}) == Visibility::Partial);
   }
-  SECTION("occluders outside the shaft or behind a face: full") {
+  SECTION(std::string("occluders outside the shaft or behind a face: full") + at) {
     const auto outside = vis_test::shifted<n>(vis_test::slab_face<n>(0, 1, 0.5), 0, 5);
     const auto behind_a = vis_test::slab_face<n>(-big, big, -0.5);
     const auto behind_b = vis_test::slab_face<n>(-big, big, 1.5);
     CHECK(answer<K, n>(A, B, {outside, behind_a, behind_b}) == Visibility::Full);
   }
-  SECTION("an occluder coplanar with A or B occludes nothing") {
+  SECTION(std::string("an occluder coplanar with A or B occludes nothing") + at) {
     CHECK(answer<K, n>(A, B, {vis_test::slab_face<n>(-big, big, 0), vis_test::slab_face<n>(-big, big, 1)}) ==
           Visibility::Full);
   }
-  SECTION("an occluder crossing A's plane blocks only the part between the faces") {
+  SECTION(std::string("an occluder crossing A's plane blocks only the part between the faces") + at) {
     // The same big slab would hide everything at 0.5; spanning -0.5 .. 0.25
     // along the last axis (a vertical wall would be another test) is modelled by two
     // pieces: the half behind A is culled, the half in front still covers.
