@@ -173,7 +173,7 @@ TEST_CASE("exactly known fractions in every n") {
   known_fraction<Filtered, 5>();
 }
 
-TEST_CASE("an occluder with a vertex at the point hides nothing from it") {
+TEST_CASE("an occluder with a vertex at the point hides nothing from it", "[slow]") {
   touching_hides_nothing<Filtered, 2>();
   touching_hides_nothing<Exact, 3>();
   touching_hides_nothing<Filtered, 4>();

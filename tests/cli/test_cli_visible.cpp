@@ -143,7 +143,7 @@ TEST_CASE("visible and visible_from_point: known answers in n = 2..5") {
   }
 }
 
-TEST_CASE("visible and visible_from_point: filtered and exact answer identically, n = 2..5") {
+TEST_CASE("visible and visible_from_point: filtered and exact answer identically, n = 2..5", "[slow]") {
   for (std::size_t n = 2; n <= 5; ++n) {
     // n = 5: the known scenes (random ones can hit the split's cliff).
     const auto queries = n == 5 ? known_queries(5) : random_queries(n, n <= 3 ? 16 : 4);
