@@ -40,11 +40,12 @@ jq -r --arg s "$(basename "$scene" .json)" --arg spp "$spp" '
     + " | \($e.rmse * 1e6 | round / 1e6) | \($m.rmse * 1e6 | round / 1e6) | \(.peak_rss_mib | round) |"' \
   "$out/results.json" > "$table"
 cat "$table"
-echo "demo: exact image        $out/exact.png"
-echo "demo: ${spp}-spp image   $out/sampled_${spp}spp.png"
-echo "demo: difference images  $out/diff_exact.png, $out/diff_sampled_${spp}spp.png (against the reference)"
-echo "demo: reference image    $out/reference_4096spp.png"
-echo "demo: table              $table (all figures: $out/results.json)"
+show() { printf 'demo: %-18s %s\n' "$1" "$2"; }
+show "exact image" "$out/exact.png"
+show "${spp}-spp image" "$out/sampled_${spp}spp.png"
+show "difference images" "$out/diff_exact.png, $out/diff_sampled_${spp}spp.png (against the reference)"
+show "reference image" "$out/reference_4096spp.png"
+show "table" "$table (all figures: $out/results.json)"
 
 input="$root/examples/queries.jsonl"
 "$nvis" query < "$input" > "$out/answers.jsonl"
