@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 
+#include "nvis/kernels/exact_enclosure.hpp"
 #include "nvis/kernels/exact_vector.hpp"
 #include "nvis/kernels/number_tag.hpp"
 #include "nvis/kernels/sign.hpp"
@@ -86,6 +87,12 @@ struct Exact {
   template <std::size_t D>
   static const Vec<D>& exact(const Vec<D>& a) {
     return a;
+  }
+
+  // A tight interval enclosure of a positive multiple (as Filtered's).
+  template <std::size_t D>
+  static std::array<Interval, D> enclosure(const Vec<D>& a) {
+    return nvis::enclosure<D>(a);
   }
 };
 

@@ -97,7 +97,7 @@ struct Filtered {
     Vec<D> v;
     {
       RoundingGuard guard;
-      v.iv = normalized_iv<D>(f(As<Interval>{}));
+      v.iv = normalized<D>(f(As<Interval>{}));
     }
     v.ex = std::make_shared<const LazyExact<D>>(
         std::function<ExactVector<D>()>([f] { return Exact::make_vec<D>(f); }));
@@ -107,7 +107,7 @@ struct Filtered {
   template <std::size_t D>
   static Vec<D> from_exact(ExactVector<D> e) {
     Vec<D> v;
-    v.iv = enclosure<D>(e);
+    v.iv = nvis::enclosure<D>(e);
     v.ex = std::make_shared<const LazyExact<D>>(std::move(e));
     return v;
   }
@@ -119,7 +119,7 @@ struct Filtered {
     Vec<DOut> out;
     {
       RoundingGuard guard;
-      out.iv = normalized_iv<DOut>(f(As<Interval>{}, in.best()...));
+      out.iv = normalized<DOut>(f(As<Interval>{}, in.best()...));
     }
     out.ex = std::make_shared<const LazyExact<DOut>>(std::function<ExactVector<DOut>()>([f, ex = std::make_tuple(in.ex...)] {
       return std::apply(
@@ -166,7 +166,7 @@ struct Filtered {
       const Interval c2 = dot_iv<D>(hi, b);
       std::array<Interval, D> w;
       for (std::size_t i = 0; i < D; ++i) w[i] = c1 * b[i] - c2 * a[i];
-      out.iv = normalized_iv<D>(w);
+      out.iv = normalized<D>(w);
     }
     auto hp = h.ex, p1 = r1.ex, p2 = r2.ex;
     out.ex = std::make_shared<const LazyExact<D>>(std::function<ExactVector<D>()>(
@@ -207,6 +207,14 @@ struct Filtered {
     return a.exact();
   }
 
+  // An interval enclosure of a positive multiple of the vector: what an
+  // algorithm-level filter (visibility/region_filter.hpp) computes with
+  // before it falls back to the kernel's own operations.
+  template <std::size_t D>
+  static std::array<Interval, D> enclosure(const Vec<D>& a) {
+    return a.best();
+  }
+
  private:
   static constexpr int shallow_depth = 3;
 
@@ -224,26 +232,6 @@ struct Filtered {
     Interval s = 0;
     for (std::size_t i = 0; i < D; ++i) s += a[i] * b[i];
     return s;
-  }
-
-  // Rescale by a power of two so that the largest magnitude is about 1;
-  // exact for intervals (barring underflow, which interval arithmetic keeps
-  // correct) and harmless for a ray.
-  template <std::size_t D>
-  static std::array<Interval, D> normalized_iv(std::array<Interval, D> v) {
-    double m = 0;
-    for (const auto& x : v) m = std::fmax(m, std::fmax(std::fabs(x.inf()), std::fabs(x.sup())));
-    if (!(m > 0) || !std::isfinite(m)) return v;
-    int e = 0;
-    std::frexp(m, &e);
-    // 2^-e itself overflows when m is subnormal: scale in finite steps.
-    while (e != 0) {
-      const int step = std::clamp(-e, -1000, 1000);
-      const double s = std::ldexp(1.0, step);
-      for (auto& x : v) x = x * s;
-      e += step;
-    }
-    return v;
   }
 };
 

@@ -5,6 +5,11 @@
 #include <CGAL/FPU.h>
 #include <CGAL/Interval_nt.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
 #include "nvis/kernels/sign.hpp"
 
 namespace nvis {
@@ -24,6 +29,28 @@ inline IntervalSign interval_sign(const Interval& x) {
   if (x.sup() < 0) return {true, Sign::Negative};
   if (x.inf() == 0 && x.sup() == 0) return {true, Sign::Zero};
   return {false, Sign::Zero};
+}
+
+// Rescale by a power of two so that the largest magnitude is about 1;
+// exact for intervals (barring underflow, which interval arithmetic keeps
+// correct) and harmless for a ray, whose positive multiples are one point of
+// the oriented projective space. Without it a chain of constructions
+// (combine) overflows.
+template <std::size_t D>
+std::array<Interval, D> normalized(std::array<Interval, D> v) {
+  double m = 0;
+  for (const auto& x : v) m = std::fmax(m, std::fmax(std::fabs(x.inf()), std::fabs(x.sup())));
+  if (!(m > 0) || !std::isfinite(m)) return v;
+  int e = 0;
+  std::frexp(m, &e);
+  // 2^-e itself overflows when m is subnormal: scale in finite steps.
+  while (e != 0) {
+    const int step = std::clamp(-e, -1000, 1000);
+    const double s = std::ldexp(1.0, step);
+    for (auto& x : v) x = x * s;
+    e += step;
+  }
+  return v;
 }
 
 }  // namespace nvis

@@ -18,11 +18,16 @@
 //
 // RegionQuery precomputes the chart and the root regions once; query() is
 // const and allocates only its own data, so one RegionQuery serves many
-// threads.
+// threads. In 3-space a certified kernel's query first runs the interval
+// filter of region_filter.hpp, which gives the same pieces without the
+// kernel's lazily exact constructions, and falls back to the descent below
+// only when a sign is uncertain.
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "nvis/geometry/stabs.hpp"
@@ -30,6 +35,7 @@
 #include "nvis/polytope/split.hpp"
 #include "nvis/visibility/bsp.hpp"
 #include "nvis/visibility/line_maps.hpp"
+#include "nvis/visibility/region_filter.hpp"
 #include "nvis/visibility/volume.hpp"
 
 namespace nvis {
@@ -46,6 +52,7 @@ class RegionQuery {
  public:
   using ChartVec = typename K::template Vec<n>;
   using Region = Cone<n, K>;
+  using Filter = typename FilterFor<K, n>::type;
 
   // `canonical`: round output vertices from exact values (rounded()), so
   // that every certified kernel prints the same doubles.
@@ -59,7 +66,15 @@ class RegionQuery {
     for (const auto& piece : s.shaft.pieces) roots_.push_back(chart_hull(piece.a));
     a_volume_ = volume(chart_hull(vertex_vecs<K, n>(s.shaft.A)));
     for (const auto& v : vertex_vecs<K, n>(s.shaft.B)) centroid_ = centroid_ ? K::add(*centroid_, v) : v;
+    if constexpr (n == 3 && EnclosingKernel<K>) {
+      auto roots = filter_roots();
+      if (!canonical && PolygonFilter<K>::applies(roots)) filter_.emplace(s, drop_, sign_, std::move(roots));
+    }
   }
+
+  // The interval filter, when this query runs one (n = 3, a certified
+  // kernel, not canonical), for tests that check it against the descent.
+  const Filter* filter() const { return filter_ ? &*filter_ : nullptr; }
 
   VisibleRegion<n> query(const Point<n>& p) const {
     check_on_b(p);
@@ -72,6 +87,9 @@ class RegionQuery {
   // lines x ^ p, x in A, which the tree classifies as it would any line.
   VisibleRegion<n> query_near(const Point<n>& p) const {
     if (!is_finite<n>(p)) throw Error("point.finite", "the point has a NaN or infinite coordinate");
+    if constexpr (!std::is_same_v<Filter, std::monostate>)
+      if (filter_)
+        if (const auto polygons = filter_->visible(p)) return from_filter(*polygons);
     const HVec<K, n> P = point_vec<K, n>(p);
     const Sign ap = K::sign_dot(s_.shaft.ha, P);
     VisibleRegion<n> out;
@@ -197,8 +215,54 @@ class RegionQuery {
     descend(node.neg, *parts.negative, P, sigma_b, seen);
   }
 
-  std::array<double, n + 1> full(const ChartVec& t) const {
-    const auto c = rounded<K, n>(t, canonical_);
+  auto filter_roots() const {
+    std::vector<typename Filter::Root> out;
+    for (std::size_t k = 0; k < roots_.size(); ++k) {
+      const auto& piece = s_.shaft.pieces[k];
+      typename Filter::Root root;
+      root.node = s_.roots[k];
+      root.sigma_a = piece.sigma_a;
+      for (std::size_t i : vertex_order(roots_[k])) root.corners.push_back(K::exact(roots_[k].vertex(i)));
+      if (s_.shaft.cones_in_pair[piece.pair] > 1) root.cone = piece.cone.facets();
+      out.push_back(std::move(root));
+    }
+    return out;
+  }
+
+  // The filter's polygons lifted to A, with their area in A's chart (the
+  // shoelace formula on the same coordinates as volume()).
+  VisibleRegion<n> from_filter(const std::vector<ChartPolygon>& polygons) const {
+    VisibleRegion<n> out;
+    for (const auto& poly : polygons) {
+      std::vector<Point<n>> lifted;
+      std::vector<std::array<double, n>> c;
+      for (const auto& v : poly) {
+        std::array<double, n> t;
+        for (std::size_t i = 0; i < n; ++i) t[i] = (v.iv[i].inf() + v.iv[i].sup()) / 2;
+        c.push_back(t);
+        lifted.push_back(lift_point(t));
+      }
+      double twice = 0;
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        const auto& a = c[i];
+        const auto& b = c[(i + 1) % c.size()];
+        twice += a[0] / a[2] * (b[1] / b[2]) - b[0] / b[2] * (a[1] / a[2]);
+      }
+      out.volume += std::fabs(twice) / 2;
+      out.regions.push_back(std::move(lifted));
+    }
+    out.fraction = a_volume_ > 0 ? out.volume / a_volume_ : 0;
+    return out;
+  }
+
+  Point<n> lift_point(const std::array<double, n>& c) const {
+    const auto x = full(c);
+    Point<n> q;
+    for (std::size_t i = 0; i < n; ++i) q[i] = x[i] / x[n];
+    return q;
+  }
+
+  std::array<double, n + 1> full(const std::array<double, n>& c) const {
     std::array<double, n + 1> x{};
     double dot = 0;
     for (std::size_t k = 0, j = 0; k <= n; ++k)
@@ -232,12 +296,7 @@ class RegionQuery {
 
   std::vector<Point<n>> lift(const Region& r) const {
     std::vector<Point<n>> out;
-    for (std::size_t i : vertex_order(r)) {
-      const auto x = full(r.vertex(i));
-      Point<n> q;
-      for (std::size_t i = 0; i < n; ++i) q[i] = x[i] / x[n];
-      out.push_back(q);
-    }
+    for (std::size_t i : vertex_order(r)) out.push_back(lift_point(rounded<K, n>(r.vertex(i), canonical_)));
     return out;
   }
 
@@ -260,6 +319,7 @@ class RegionQuery {
   std::vector<Region> roots_;
   double a_volume_ = 0;
   std::optional<HVec<K, n>> centroid_;
+  std::optional<Filter> filter_;
 };
 
 template <class K, std::size_t n>

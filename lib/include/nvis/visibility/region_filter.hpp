@@ -1,0 +1,262 @@
+#pragma once
+// The interval filter of the from-point query (region.hpp) in 3-space,
+// where the part of A seen from p is a set of convex polygons of A's chart.
+// It runs RegionQuery's descent on interval enclosures of the tree's
+// hyperplanes and of the polygons' vertices, and clips polygons
+// (chart_polygon.hpp) where RegionQuery splits cones. A sign the intervals
+// cannot certify is decided exactly from the lines that define the vertex
+// (chart_polygon.hpp), so it takes the branches and builds the pieces the
+// exact descent builds. This is geogram's filter -> exact pipeline lifted
+// from one predicate to a whole query: the kernel's lazily exact vertices
+// cost allocations, and a renderer asks once per pixel (seed paper, Sect.
+// 5.2.2; measured in docs/shadows.md). It declines only where a node's
+// hyperplane holds every line of the region (p on an occluder's
+// hyperplane), which RegionQuery decides from moved points.
+//
+// The output vertices are interval midpoints, which enclose the exact
+// vertices as tightly as the kernel's own non-canonical rounding.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "nvis/kernels/exact.hpp"
+#include "nvis/kernels/filtered.hpp"
+#include "nvis/visibility/bsp.hpp"
+#include "nvis/visibility/chart_polygon.hpp"
+#include "nvis/visibility/line_maps.hpp"
+
+namespace nvis {
+
+// Kernels that can give an interval enclosure of a vector (the certified ones).
+template <class K>
+concept EnclosingKernel = requires(const typename K::template Vec<4>& v) { K::template enclosure<4>(v); };
+
+template <EnclosingKernel K>
+class PolygonFilter {
+ public:
+  using Iv4 = std::array<Interval, 4>;
+  using Iv6 = std::array<Interval, 6>;
+
+  struct Root {
+    std::uint32_t node = 0;
+    std::vector<ExactVector<3>> corners;  // the piece's part of A, in cyclic order
+    std::vector<LineVec<K, 3>> cone;      // facets to clip by (pairs with several cones), or none
+    int sigma_a = 1;
+  };
+
+  // `drop`, `sign`: the chart of H_A (RegionQuery::chart_covector).
+  PolygonFilter(const VisibilityStructure<K, 3>& s, std::size_t drop, int sign, std::vector<Root> roots)
+      : s_(s), ha_(K::template enclosure<4>(s.shaft.ha)), drop_(drop), sign_(sign), roots_(std::move(roots)) {
+    planes_.reserve(s.planes.size());
+    for (const auto& h : s.planes) planes_.push_back(K::template enclosure<6>(h));
+  }
+
+  // vertex_exact() orients a meet of two lines by its last chart
+  // coordinate, so the corners must be points with a positive one.
+  static bool applies(const std::vector<Root>& roots) {
+    for (const auto& r : roots)
+      for (const auto& c : r.corners)
+        if (sgn(c[2]) <= 0) return false;
+    return true;
+  }
+
+  // The visible polygons from p (as RegionQuery::query_near), or nothing
+  // when the query must take RegionQuery's degenerate branch.
+  std::optional<std::vector<ChartPolygon>> visible(const Point<3>& p) const {
+    Query q{*this, p};
+    RoundingGuard guard;
+    const Sign ap = q.sign_of(dot(ha_, q.P), [&] { return Exact::sign_dot<4>(K::exact(s_.shaft.ha), q.exact_p()); });
+    std::vector<ChartPolygon> seen;
+    for (std::size_t k = 0; k < roots_.size(); ++k) {
+      const Root& root = roots_[k];
+      if (ap == Sign::Zero ? root.sigma_a < 0 : to_int(ap) != root.sigma_a) continue;
+      ChartPolygon r = corners(k);
+      bool empty = false;
+      for (std::uint32_t f = 0; f < root.cone.size() && !empty; ++f)
+        if (!q.clip_positive(r, {ChartLine::Kind::ConeFacet, f}, k, empty)) return std::nullopt;
+      if (!empty && !q.descend(root.node, r, k, seen)) return std::nullopt;
+    }
+    return seen;
+  }
+
+ private:
+  template <std::size_t D>
+  static Interval dot(const std::array<Interval, D>& a, const std::array<Interval, D>& b) {
+    Interval s = a[0] * b[0];
+    for (std::size_t i = 1; i < D; ++i) s += a[i] * b[i];
+    return s;
+  }
+
+  ChartPolygon corners(std::size_t k) const {
+    const auto& c = roots_[k].corners;
+    ChartPolygon r;
+    for (std::uint32_t i = 0; i < c.size(); ++i)
+      r.push_back({nvis::enclosure<3>(c[i]), std::int32_t(i), {}, {}, {ChartLine::Kind::RootEdge, i}});
+    return r;
+  }
+
+  // One query's state: the point, and the exact data of its rare exact signs.
+  struct Query {
+    const PolygonFilter& f;
+    Iv4 P;
+    std::optional<ExactVector<4>> P_exact;
+    std::deque<std::pair<ChartLine, ExactVector<3>>> exact_lines;  // stable references
+
+    Query(const PolygonFilter& filter, const Point<3>& p)
+        : f(filter), P{Interval(p[0]), Interval(p[1]), Interval(p[2]), Interval(1)} {}
+
+    const ExactVector<4>& exact_p() {
+      if (!P_exact) P_exact = point_vec<Exact, 3>(Point<3>{P[0].inf(), P[1].inf(), P[2].inf()});
+      return *P_exact;
+    }
+
+    template <class ExactSign>
+    static Sign sign_of(const Interval& d, ExactSign exact) {
+      const IntervalSign s = interval_sign(d);
+      if (s.certain) {
+        ++filter_stats().interval_hits;
+        return s.sign;
+      }
+      ++filter_stats().exact_calls;
+      return exact();
+    }
+
+    // The hyperplane h restricted to the lines through P (through_point of
+    // line_maps.hpp), then to the chart (RegionQuery::chart_covector).
+    std::array<Interval, 3> restricted(const Iv6& h) const {
+      constexpr auto pairs = detail::blade_pairs<4>();
+      Iv4 u{Interval(0), Interval(0), Interval(0), Interval(0)};
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const auto [i, j] = pairs[k];
+        u[i] += h[k] * P[j];
+        u[j] -= h[k] * P[i];
+      }
+      return f.chart(u, f.ha_);
+    }
+
+    std::array<Interval, 3> line_iv(ChartLine l, std::size_t root) const {
+      if (l.kind == ChartLine::Kind::Plane) return restricted(f.planes_[l.index]);
+      return restricted(K::template enclosure<6>(f.roots_[root].cone[l.index]));
+    }
+
+    // Exact lines are computed once per query: a vertex's two lines serve
+    // every later exact sign at it, and concurrent lines share a vertex.
+    const ExactVector<3>& line_exact(ChartLine l, std::size_t root) {
+      for (const auto& [line, value] : exact_lines)
+        if (line.kind == l.kind && line.index == l.index) return value;
+      const auto& c = f.roots_[root].corners;
+      if (l.kind == ChartLine::Kind::RootEdge) {
+        exact_lines.emplace_back(l, cross(c[l.index], c[(l.index + 1) % c.size()]));
+      } else {
+        const auto& h = l.kind == ChartLine::Kind::Plane ? f.s_.planes[l.index] : f.roots_[root].cone[l.index];
+        exact_lines.emplace_back(l, f.chart(through_point<Exact, 3>(K::exact(h), exact_p()), K::exact(f.s_.shaft.ha)));
+      }
+      return exact_lines.back().second;
+    }
+
+    // The exact point of v, a positive multiple (its last chart coordinate,
+    // the homogenizing one, is positive on A).
+    ExactVector<3> vertex_exact(const ChartVertex& v, std::size_t root) {
+      if (v.corner >= 0) return f.roots_[root].corners[std::size_t(v.corner)];
+      const ExactVector<3>& a = line_exact(v.a, root);
+      ExactVector<3> w = cross(a, line_exact(v.b, root));
+      if (sgn(w[2]) < 0)
+        for (auto& x : w) x = -x;
+      return w;
+    }
+
+    auto refiner(std::size_t root) {
+      return [this, root](ChartVertex& w) { w.iv = nvis::enclosure<3>(vertex_exact(w, root)); };
+    }
+
+    std::optional<ChartSigns> signs(ChartLine l, const ChartPolygon& r, std::size_t root) {
+      const auto u = line_iv(l, root);
+      ChartSigns s;
+      for (const ChartVertex& v : r) {
+        const Interval d = dot(u, v.iv);
+        s.exact.push_back(!interval_sign(d).certain);
+        const Sign t = sign_of(d, [&] {
+          const ExactVector<3> w = vertex_exact(v, root);
+          return Exact::sign_dot<3>(line_exact(l, root), w);
+        });
+        s.positive = s.positive || t == Sign::Positive;
+        s.negative = s.negative || t == Sign::Negative;
+        s.dot.push_back(d);
+        s.sign.push_back(to_int(t));
+      }
+      if (!s.positive && !s.negative) return std::nullopt;
+      return s;
+    }
+
+    // r := its part on the positive side of the facet; `empty` when that
+    // has no interior (split() gives no positive part). False: the facet
+    // vanishes on r.
+    bool clip_positive(ChartPolygon& r, ChartLine l, std::size_t root, bool& empty) {
+      const auto s = signs(l, r, root);
+      if (!s) return false;
+      if (!s->positive) return empty = true;
+      if (!s->negative) return true;
+      ChartPolygon out;
+      clip(r, *s, l, &out, nullptr, refiner(root));
+      r = std::move(out);
+      return true;
+    }
+
+    bool descend(std::uint32_t id, const ChartPolygon& r, std::size_t root, std::vector<ChartPolygon>& seen) {
+      const BspNode& node = f.s_.nodes[id];
+      if (node.leaf()) {
+        if (node.label == Label::Visible) seen.push_back(r);
+        return true;
+      }
+      const ChartLine l{ChartLine::Kind::Plane, std::uint32_t(node.plane)};
+      const auto s = signs(l, r, root);
+      if (!s) return false;
+      if (!s->negative) return descend(node.pos, r, root, seen);
+      if (!s->positive) return descend(node.neg, r, root, seen);
+      ChartPolygon pos, neg;
+      clip(r, *s, l, &pos, &neg, refiner(root));
+      return descend(node.pos, pos, root, seen) && descend(node.neg, neg, root, seen);
+    }
+  };
+
+  // Not made primitive: a vertex is used for a sign or two, and the gcd
+  // would cost more than the larger products.
+  static ExactVector<3> cross(const ExactVector<3>& a, const ExactVector<3>& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  }
+
+  // A covector u of R^4 restricted to the chart: sign (a_m u_k - u_m a_k).
+  template <class V>
+  auto chart(const V& u, const V& a) const {
+    using T = std::decay_t<decltype(u[0])>;
+    std::array<T, 3> t;
+    for (std::size_t k = 0, j = 0; k < 4; ++k)
+      if (k != drop_) t[j++] = sign_ > 0 ? T(a[drop_] * u[k] - u[drop_] * a[k]) : T(u[drop_] * a[k] - a[drop_] * u[k]);
+    return t;
+  }
+
+  const VisibilityStructure<K, 3>& s_;
+  std::vector<Iv6> planes_;
+  Iv4 ha_;
+  std::size_t drop_ = 0;
+  int sign_ = 1;
+  std::vector<Root> roots_;
+};
+
+// RegionQuery's filter member: the filter where it applies, else nothing.
+template <class K, std::size_t n>
+struct FilterFor {
+  using type = std::monostate;
+};
+
+template <EnclosingKernel K>
+struct FilterFor<K, 3> {
+  using type = PolygonFilter<K>;
+};
+
+}  // namespace nvis
