@@ -16,13 +16,12 @@ namespace nvis::shadows {
 
 namespace {
 
-// Every pair on `threads` threads, taking pairs one at a time from a shared
-// counter (their costs differ by orders of magnitude). The first error
-// stops the others and is rethrown.
-template <class K>
-void build_all(const ExactVisibility<K>& vis, int threads) {
-  const std::size_t count = vis.pairs();
-  Progress progress("exact precomputation", count, "pairs");
+// job(i) for every pair on `threads` threads, taking pairs one at a time
+// from a shared counter (their costs differ by orders of magnitude), with a
+// progress bar. The first error stops the others and is rethrown.
+template <class Job>
+void for_each_pair(std::size_t count, int threads, const char* label, Job job) {
+  Progress progress(label, count, "pairs");
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
@@ -30,7 +29,7 @@ void build_all(const ExactVisibility<K>& vis, int threads) {
   const auto work = [&] {
     for (std::size_t i; !failed && (i = next++) < count;) {
       try {
-        vis.build(i);
+        job(i);
       } catch (...) {
         const std::lock_guard lock(error_mutex);
         if (!failed.exchange(true)) error = std::current_exception();
@@ -47,26 +46,33 @@ void build_all(const ExactVisibility<K>& vis, int threads) {
 }
 
 template <class K>
+void build_all(const ExactVisibility<K>& vis, int threads) {
+  for_each_pair(vis.pairs(), threads, "exact precomputation", [&](std::size_t i) { vis.build(i); });
+}
+
+template <class K>
 CacheKey cache_key(const scene::Scene& s) {
   return {scene::geometry_hash(s), K::certified, std::uint32_t(s.lights.size()), std::uint32_t(s.faces.size())};
 }
 
+// Deserializing rebuilds each pair's shaft, which costs as much as a
+// small precomputation: it runs on all threads too.
 template <class K>
-bool load(ExactVisibility<K>& vis, const scene::Scene& s, const std::string& path) {
+bool load(ExactVisibility<K>& vis, const scene::Scene& s, const std::string& path, int threads) {
   if (path.empty() || !std::filesystem::exists(path)) return false;
   const auto entries = read_cache(path, cache_key<K>(s));
   if (!entries) {
     std::fprintf(stderr, "exact: %s is for another scene or kernel; rebuilding it\n", path.c_str());
     return false;
   }
-  for (std::size_t i = 0; i < entries->size(); ++i) {
+  for_each_pair(entries->size(), threads, "exact cache", [&](std::size_t i) {
     try {
       vis.adopt(i, (*entries)[i].kind, (*entries)[i].data);
     } catch (const Error& e) {
       throw Error("shadows.cache_damaged", path + ": pair " + std::to_string(i) + ": " + e.what() +
                                                "; delete the file to rebuild");
     }
-  }
+  });
   return true;
 }
 
@@ -81,7 +87,7 @@ template <class K>
 ExactMethod make(const scene::Scene& s, const ExactOptions& o) {
   auto vis = std::make_unique<ExactVisibility<K>>(s);
   ExactMethod m;
-  m.from_cache = load(*vis, s, o.cache);
+  m.from_cache = load(*vis, s, o.cache, o.threads);
   // --precompute visible builds each pair when the render first needs it.
   if (!m.from_cache && o.precompute == "all") {
     const auto start = std::chrono::steady_clock::now();

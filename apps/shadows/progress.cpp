@@ -1,5 +1,7 @@
 #include "shadows/progress.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 
 namespace nvis::shadows {
@@ -19,7 +21,11 @@ std::string format_duration(double seconds) {
 }  // namespace
 
 Progress::Progress(std::string label, std::uint64_t total, std::string unit)
-    : label_(std::move(label)), unit_(std::move(unit)), total_(total), start_(Clock::now()) {}
+    : label_(std::move(label)),
+      unit_(std::move(unit)),
+      total_(total),
+      start_(Clock::now()),
+      interactive_(isatty(fileno(stderr)) != 0) {}
 
 Progress::~Progress() { finish(); }
 
@@ -28,7 +34,7 @@ void Progress::advance(std::uint64_t n) {
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
   if (elapsed < 1.0) return;
   std::unique_lock lock(mutex_, std::try_to_lock);
-  if (!lock || finished_ || elapsed - last_draw_ < 0.2) return;
+  if (!lock || finished_ || elapsed - last_draw_ < (interactive_ ? 0.2 : 10.0)) return;
   last_draw_ = elapsed;
   draw(done, elapsed);
 }
@@ -39,7 +45,7 @@ void Progress::finish() {
   finished_ = true;
   if (!shown_) return;
   draw(done_.load(), std::chrono::duration<double>(Clock::now() - start_).count());
-  std::fputc('\n', stderr);
+  if (interactive_) std::fputc('\n', stderr);
 }
 
 void Progress::draw(std::uint64_t done, double elapsed) {
@@ -49,8 +55,9 @@ void Progress::draw(std::uint64_t done, double elapsed) {
   for (int i = 0; i < int(f * width); ++i) bar[std::size_t(i)] = '=';
   const double rate = done / elapsed;
   const std::string eta = rate > 0 ? format_duration(double(total_ - done) / rate) : "?";
-  std::fprintf(stderr, "\r%s [%s] %3.0f%% %.3g %s/s, elapsed %s, ETA %s ", label_.c_str(), bar.c_str(), 100 * f, rate,
-               unit_.c_str(), format_duration(elapsed).c_str(), eta.c_str());
+  std::fprintf(stderr, "%s%s [%s] %3.0f%% %.3g %s/s, elapsed %s, ETA %s%s", interactive_ ? "\r" : "", label_.c_str(),
+               bar.c_str(), 100 * f, rate, unit_.c_str(), format_duration(elapsed).c_str(), eta.c_str(),
+               interactive_ ? " " : "\n");
   std::fflush(stderr);
   shown_ = true;
 }

@@ -29,6 +29,9 @@ class Progress {
   std::mutex mutex_;
   double last_draw_ = 0;
   bool shown_ = false, finished_ = false;
+  // A terminal gets one line redrawn 5 times a second; a log file or a
+  // pipe gets a new line every 10 s instead of thousands of redraws.
+  bool interactive_ = false;
 };
 
 }  // namespace nvis::shadows
