@@ -8,11 +8,23 @@
 // hyperplane has a zero sign against the copy, which a filtered kernel can
 // only certify exactly.
 //
-// Candidates are looked up by a hash of the rounded, normalized doubles;
-// equality is then decided exactly (every 2x2 minor zero, and the factor's
-// sign from the dot product), so rounding can only miss a copy, never
-// confuse two hyperplanes.
+// Candidates are looked up by a hash; equality is then decided exactly (every
+// 2x2 minor zero, and the factor's sign from the dot product), so a hash can
+// only miss a copy, never confuse two hyperplanes. A certified kernel hashes
+// the exact value: the primitive integer vector (exact_vector.hpp), which is
+// the same for every positive multiple and for Filtered and Exact alike,
+// negated if need be so that its first nonzero coordinate is positive. So h,
+// -h and their multiples always share a key, every copy is found, and the
+// copies found (hence the known sides in build.hpp and the tree) depend on
+// exact values only. A key of rounded doubles did not: Filtered rounded its
+// interval, Exact its exact value, and a copy near a grid line fell in one
+// bucket with one kernel and in two with the other, so Filtered and Exact
+// built trees of different shapes (docs/fuzzing.md, finding 4;
+// tests/test_fuzz_found_visibility.cpp). The price is Filtered's exact value
+// of each occluder plane, evaluated once per blocker (docs/fuzzing.md gives
+// the measured cost). Double keeps the rounded key.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +32,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "nvis/kernels/exact_vector.hpp"
 #include "nvis/kernels/sign.hpp"
 
 namespace nvis {
@@ -66,11 +79,32 @@ class PlaneTable {
     return true;
   }
 
+  static std::uint64_t key(const Vec& h) {
+    if constexpr (K::certified)
+      return exact_key(K::exact(h));
+    else
+      return rounded_key(K::approx(h));
+  }
+
+  // FNV-1a over the limbs of the primitive vector, its sign fixed by the
+  // first nonzero coordinate (so the key of -h is that of h).
+  static std::uint64_t exact_key(const ExactVector<D>& v) {
+    int flip = 0;
+    for (std::size_t k = 0; k < D && flip == 0; ++k) flip = mpz_sgn(v[k].get_mpz_t());
+    std::uint64_t out = 1469598103934665603ull;
+    const auto mix = [&out](std::uint64_t x) { out = (out ^ x) * 1099511628211ull; };
+    for (std::size_t k = 0; k < D; ++k) {
+      const mpz_srcptr x = v[k].get_mpz_t();
+      mix(std::uint64_t(mpz_sgn(x) * flip + 1));
+      for (std::size_t l = 0; l < mpz_size(x); ++l) mix(std::uint64_t(mpz_getlimbn(x, mp_size_t(l))));
+    }
+    return out;
+  }
+
   // The direction rounded to 2^-24 after scaling the largest component to
   // +1, so that h and -h, and positive multiples, share a key (up to
-  // rounding at a grid line).
-  static std::uint64_t key(const Vec& h) {
-    const auto a = K::approx(h);
+  // rounding at a grid line, which Double's inexact values make moot).
+  static std::uint64_t rounded_key(const std::array<double, D>& a) {
     std::size_t big = 0;
     for (std::size_t k = 1; k < D; ++k)
       if (std::fabs(a[k]) > std::fabs(a[big])) big = k;
