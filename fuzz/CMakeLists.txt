@@ -23,6 +23,24 @@ add_test(NAME nvis-fuzz-smoke-2 COMMAND nvis-fuzz --seed 2 --cases 10 --dim 2 --
 add_test(NAME nvis-fuzz-smoke-3 COMMAND nvis-fuzz --seed 2 --cases 4 --dim 3 --max-seconds 30)
 set_tests_properties(nvis-fuzz-smoke-2 nvis-fuzz-smoke-3 PROPERTIES LABELS "fast" TIMEOUT 300)
 
+# The visibility family (docs/fuzzing.md), one entry per dimension. The
+# time budget is checked between scenes, so one slow scene overshoots it:
+# seed 1's first n = 4 scene takes 6.6 s of CPU (the 4 s budget stops after
+# it), and its third n = 5 scene about 100 s (bisecting undecided cells in a
+# 15-dimensional line space), so n = 5 runs its first two scenes only.
+# Release only ("slow"); the sanitizer run gets a few n = 2 scenes.
+foreach(spec IN ITEMS "2:1000:3" "3:1000:4" "4:1000:4" "5:2:10")
+  string(REPLACE ":" ";" spec ${spec})
+  list(GET spec 0 dim)
+  list(GET spec 1 cases)
+  list(GET spec 2 seconds)
+  add_test(NAME nvis-fuzz-visibility-${dim}
+           COMMAND nvis-fuzz --visibility only --seed 1 --cases ${cases} --dim ${dim} --max-seconds ${seconds})
+  set_tests_properties(nvis-fuzz-visibility-${dim} PROPERTIES LABELS "slow" TIMEOUT 300)
+endforeach()
+add_test(NAME nvis-fuzz-visibility-smoke COMMAND nvis-fuzz --visibility only --seed 2 --cases 20 --dim 2 --max-seconds 10)
+set_tests_properties(nvis-fuzz-visibility-smoke PROPERTIES LABELS "fast" TIMEOUT 300)
+
 option(NVIS_LIBFUZZER "Build the libFuzzer targets (needs clang)" OFF)
 if(NVIS_LIBFUZZER)
   set(NVIS_FUZZ_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -g)
