@@ -5,6 +5,17 @@ include(Catch)
 add_library(nvis_test_main STATIC catch_main.cpp)
 target_link_libraries(nvis_test_main PUBLIC Catch2::Catch2)
 
+# Parsing Catch2 and the kernels (CGAL, GMP, Boost) cost each test that
+# includes both 2 to 4 s of CPU, in both trees of make test; they are
+# precompiled once per tree instead (docs/build-time.md). A test gets the
+# header only if its source includes both, so none sees a header it did not
+# ask for; GCC refuses a header built with other flags and parses as before.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/nvis_test_pch.cpp CONTENT "// holds the tests' precompiled header\n")
+add_library(nvis_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/nvis_test_pch.cpp)
+target_link_libraries(nvis_test_pch PRIVATE nvis::nvis Catch2::Catch2)
+target_precompile_headers(nvis_test_pch PRIVATE <catch2/catch.hpp> <nvis/kernels/kernels.hpp>)
+nvis_warnings(nvis_test_pch)
+
 # Every tests/test_*.cpp is one executable (short rebuilds on two cores);
 # its test cases are registered with ctest one by one. A test case tagged
 # [slow] is left out of the sanitizer run, which takes the label "fast".
@@ -28,6 +39,11 @@ foreach(src IN LISTS NVIS_TEST_SOURCES)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   nvis_warnings(${name})
+  file(STRINGS ${src} pch_includes REGEX "^#include [<\"](catch2/catch|nvis/kernels/kernels)\\.hpp[>\"]")
+  list(LENGTH pch_includes pch_count)
+  if(pch_count EQUAL 2)
+    target_precompile_headers(${name} REUSE_FROM nvis_test_pch)
+  endif()
   catch_discover_tests(${name} TEST_SPEC "~[slow]~[open]" PROPERTIES LABELS "fast" TIMEOUT 600)
   catch_discover_tests(${name} TEST_SPEC "[slow]~[open]" TEST_SUFFIX " (slow)" PROPERTIES LABELS "slow" TIMEOUT 900)
 endforeach()
