@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <variant>
@@ -41,19 +42,31 @@ class PolygonFilter {
  public:
   using Iv4 = std::array<Interval, 4>;
   using Iv6 = std::array<Interval, 6>;
+  // A hyperplane of line space as the linear map P -> its restriction to
+  // the lines through P, in the chart (3 x 4): a node costs 9 products of
+  // an interval and a double instead of 18 of intervals.
+  using Restriction = std::array<Iv4, 3>;
 
   struct Root {
     std::uint32_t node = 0;
     std::vector<ExactVector<3>> corners;  // the piece's part of A, in cyclic order
     std::vector<LineVec<K, 3>> cone;      // facets to clip by (pairs with several cones), or none
     int sigma_a = 1;
+    std::vector<Restriction> cone_maps;   // filled by the filter
+    ChartPolygon polygon;                 // the corners' enclosures, filled by the filter
   };
 
   // `drop`, `sign`: the chart of H_A (RegionQuery::chart_covector).
   PolygonFilter(const VisibilityStructure<K, 3>& s, std::size_t drop, int sign, std::vector<Root> roots)
       : s_(s), ha_(K::template enclosure<4>(s.shaft.ha)), drop_(drop), sign_(sign), roots_(std::move(roots)) {
+    RoundingGuard guard;
     planes_.reserve(s.planes.size());
-    for (const auto& h : s.planes) planes_.push_back(K::template enclosure<6>(h));
+    for (const auto& h : s.planes) planes_.push_back(restriction(K::template enclosure<6>(h)));
+    for (auto& r : roots_) {
+      for (const auto& h : r.cone) r.cone_maps.push_back(restriction(K::template enclosure<6>(h)));
+      for (std::uint32_t i = 0; i < r.corners.size(); ++i)
+        r.polygon.push_back({nvis::enclosure<3>(r.corners[i]), std::int32_t(i), {}, {}, {ChartLine::Kind::RootEdge, i}});
+    }
   }
 
   // vertex_exact() orients a meet of two lines by its last chart
@@ -75,7 +88,7 @@ class PolygonFilter {
     for (std::size_t k = 0; k < roots_.size(); ++k) {
       const Root& root = roots_[k];
       if (ap == Sign::Zero ? root.sigma_a < 0 : to_int(ap) != root.sigma_a) continue;
-      ChartPolygon r = corners(k);
+      ChartPolygon r = root.polygon;
       bool empty = false;
       for (std::uint32_t f = 0; f < root.cone.size() && !empty; ++f)
         if (!q.clip_positive(r, {ChartLine::Kind::ConeFacet, f}, k, empty)) return std::nullopt;
@@ -92,20 +105,13 @@ class PolygonFilter {
     return s;
   }
 
-  ChartPolygon corners(std::size_t k) const {
-    const auto& c = roots_[k].corners;
-    ChartPolygon r;
-    for (std::uint32_t i = 0; i < c.size(); ++i)
-      r.push_back({nvis::enclosure<3>(c[i]), std::int32_t(i), {}, {}, {ChartLine::Kind::RootEdge, i}});
-    return r;
-  }
-
   // One query's state: the point, and the exact data of its rare exact signs.
   struct Query {
     const PolygonFilter& f;
     Iv4 P;
     std::optional<ExactVector<4>> P_exact;
-    std::deque<std::pair<ChartLine, ExactVector<3>>> exact_lines;  // stable references
+    // Stable references; created on the first exact sign (most queries have none).
+    std::unique_ptr<std::deque<std::pair<ChartLine, ExactVector<3>>>> exact_lines;
 
     Query(const PolygonFilter& filter, const Point<3>& p)
         : f(filter), P{Interval(p[0]), Interval(p[1]), Interval(p[2]), Interval(1)} {}
@@ -126,37 +132,34 @@ class PolygonFilter {
       return exact();
     }
 
-    // The hyperplane h restricted to the lines through P (through_point of
-    // line_maps.hpp), then to the chart (RegionQuery::chart_covector).
-    std::array<Interval, 3> restricted(const Iv6& h) const {
-      constexpr auto pairs = detail::blade_pairs<4>();
-      Iv4 u{Interval(0), Interval(0), Interval(0), Interval(0)};
-      for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const auto [i, j] = pairs[k];
-        u[i] += h[k] * P[j];
-        u[j] -= h[k] * P[i];
+    std::array<Interval, 3> restricted(const Restriction& m) const {
+      std::array<Interval, 3> u;
+      for (std::size_t t = 0; t < 3; ++t) {
+        Interval x = m[t][3];
+        for (std::size_t l = 0; l < 3; ++l) x += times(m[t][l], P[l].inf());
+        u[t] = x;
       }
-      return f.chart(u, f.ha_);
+      return u;
     }
 
     std::array<Interval, 3> line_iv(ChartLine l, std::size_t root) const {
-      if (l.kind == ChartLine::Kind::Plane) return restricted(f.planes_[l.index]);
-      return restricted(K::template enclosure<6>(f.roots_[root].cone[l.index]));
+      return restricted(l.kind == ChartLine::Kind::Plane ? f.planes_[l.index] : f.roots_[root].cone_maps[l.index]);
     }
 
     // Exact lines are computed once per query: a vertex's two lines serve
     // every later exact sign at it, and concurrent lines share a vertex.
     const ExactVector<3>& line_exact(ChartLine l, std::size_t root) {
-      for (const auto& [line, value] : exact_lines)
+      if (!exact_lines) exact_lines = std::make_unique<std::deque<std::pair<ChartLine, ExactVector<3>>>>();
+      for (const auto& [line, value] : *exact_lines)
         if (line.kind == l.kind && line.index == l.index) return value;
       const auto& c = f.roots_[root].corners;
       if (l.kind == ChartLine::Kind::RootEdge) {
-        exact_lines.emplace_back(l, cross(c[l.index], c[(l.index + 1) % c.size()]));
+        exact_lines->emplace_back(l, cross(c[l.index], c[(l.index + 1) % c.size()]));
       } else {
         const auto& h = l.kind == ChartLine::Kind::Plane ? f.s_.planes[l.index] : f.roots_[root].cone[l.index];
-        exact_lines.emplace_back(l, f.chart(through_point<Exact, 3>(K::exact(h), exact_p()), K::exact(f.s_.shaft.ha)));
+        exact_lines->emplace_back(l, f.chart(through(K::exact(h), exact_p()), K::exact(f.s_.shaft.ha)));
       }
-      return exact_lines.back().second;
+      return exact_lines->back().second;
     }
 
     // The exact point of v, a positive multiple (its last chart coordinate,
@@ -224,10 +227,49 @@ class PolygonFilter {
     }
   };
 
-  // Not made primitive: a vertex is used for a sign or two, and the gcd
-  // would cost more than the larger products.
+  // through_point of line_maps.hpp, not made primitive: an exact line or
+  // vertex serves a sign or two, and the gcd would cost more than the
+  // larger products.
+  static ExactVector<4> through(const ExactVector<6>& h, const ExactVector<4>& p) {
+    constexpr auto pairs = detail::blade_pairs<4>();
+    ExactVector<4> u;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const auto [i, j] = pairs[k];
+      u[i] += h[k] * p[j];
+      u[j] -= h[k] * p[i];
+    }
+    return u;
+  }
+
   static ExactVector<3> cross(const ExactVector<3>& a, const ExactVector<3>& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  }
+
+  // x d under upward rounding (the guard's mode): two products, no case
+  // analysis of the interval's sign.
+  static Interval times(const Interval& x, double d) {
+    if (d >= 0) return Interval(-((-x.inf()) * d), x.sup() * d);
+    return Interval(-((-x.sup()) * d), x.inf() * d);
+  }
+
+  // h . (x ^ P) = sum over blades (i, j) of h_ij (x_i P_j - x_j P_i)
+  // (through_point of line_maps.hpp) as a matrix in P, each column then
+  // restricted to the chart (RegionQuery::chart_covector).
+  Restriction restriction(const Iv6& h) const {
+    constexpr auto pairs = detail::blade_pairs<4>();
+    std::array<Iv4, 4> t;  // t[l][i]: the coefficient of P_l in u_i
+    for (auto& row : t) row.fill(Interval(0));
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const auto [i, j] = pairs[k];
+      t[j][i] += h[k];
+      t[i][j] -= h[k];
+    }
+    Restriction m;
+    for (std::size_t l = 0; l < 4; ++l) {
+      const auto c = chart(t[l], ha_);
+      for (std::size_t r = 0; r < 3; ++r) m[r][l] = c[r];
+    }
+    return m;
   }
 
   // A covector u of R^4 restricted to the chart: sign (a_m u_k - u_m a_k).
@@ -241,7 +283,7 @@ class PolygonFilter {
   }
 
   const VisibilityStructure<K, 3>& s_;
-  std::vector<Iv6> planes_;
+  std::vector<Restriction> planes_;
   Iv4 ha_;
   std::size_t drop_ = 0;
   int sign_ = 1;
