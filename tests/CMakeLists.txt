@@ -2,8 +2,20 @@ find_package(Catch2 2 REQUIRED)
 find_package(rapidcheck REQUIRED)
 include(Catch)
 
+# In an optimized tree the tests are compiled at -O1: test_visible_region.cpp
+# took 39 s of CPU at -O1 against 62 s at -O3, and make test compiles far
+# longer than it runs. The CLI tests and the demo still run the -O3 library
+# (docs/build-time.md). The precompiled header needs the same flag.
+set(NVIS_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimization flag of the tests in optimized trees (empty: the build type's)")
+function(nvis_test_optimization target)
+  if(NVIS_TEST_OPTIMIZATION AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+    target_compile_options(${target} PRIVATE ${NVIS_TEST_OPTIMIZATION})
+  endif()
+endfunction()
+
 add_library(nvis_test_main STATIC catch_main.cpp)
 target_link_libraries(nvis_test_main PUBLIC Catch2::Catch2)
+nvis_test_optimization(nvis_test_main)
 
 # Parsing Catch2 and the kernels (CGAL, GMP, Boost) cost each test that
 # includes both 2 to 4 s of CPU, in both trees of make test; they are
@@ -15,6 +27,7 @@ add_library(nvis_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/nvis_test_pch.cpp)
 target_link_libraries(nvis_test_pch PRIVATE nvis::nvis Catch2::Catch2)
 target_precompile_headers(nvis_test_pch PRIVATE <catch2/catch.hpp> <nvis/kernels/kernels.hpp>)
 nvis_warnings(nvis_test_pch)
+nvis_test_optimization(nvis_test_pch)
 
 # Every tests/test_*.cpp is one executable (short rebuilds on two cores);
 # its test cases are registered with ctest one by one. A test case tagged
@@ -39,6 +52,7 @@ foreach(src IN LISTS NVIS_TEST_SOURCES)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   nvis_warnings(${name})
+  nvis_test_optimization(${name})
   file(STRINGS ${src} pch_includes REGEX "^#include [<\"](catch2/catch|nvis/kernels/kernels)\\.hpp[>\"]")
   list(LENGTH pch_includes pch_count)
   if(pch_count EQUAL 2)

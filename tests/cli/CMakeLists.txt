@@ -11,6 +11,7 @@ target_link_libraries(test_cli PRIVATE nvis_test_main nlohmann_json::nlohmann_js
 target_compile_definitions(test_cli PRIVATE NVIS_PROGRAM="$<TARGET_FILE:nvis_cli>")
 add_dependencies(test_cli nvis_cli)
 nvis_warnings(test_cli)
+nvis_test_optimization(test_cli)
 # As in tests/: a case tagged [slow] stays out of the sanitizer run.
 catch_discover_tests(test_cli TEST_PREFIX "cli: " TEST_SPEC "~[slow]" PROPERTIES LABELS "fast" TIMEOUT 600)
 catch_discover_tests(test_cli TEST_PREFIX "cli: " TEST_SPEC "[slow]" TEST_SUFFIX " (slow)" PROPERTIES LABELS "slow"
