@@ -1,8 +1,7 @@
 // Failures found by the fuzz harness (fuzz/, docs/fuzzing.md), reduced to
 // the smallest input that shows them and kept as named tests.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
@@ -21,7 +20,8 @@ using nvis::Point;
 // tetrahedra of small dyadic points sharing the vertex (2, 1, -2, 2), a
 // boundary pair whose cone is not pointed (two pointed pieces).
 const std::vector<Point<4>> kSharedVertexA{{2, 1, -2, 2}, {-1, 3, -7, -4}, {-1, 1, -1, 2}, {7, 0, 7, 5}};
-const std::vector<Point<4>> kSharedVertexB{{1.25, 1.5, -3.25, 0.5}, {2, 1, -2, 2}, {9, -0.25, 9, 5.75}, {-7, 2, 8, -4}};
+const std::vector<Point<4>> kSharedVertexB{
+    {1.25, 1.5, -3.25, 0.5}, {2, 1, -2, 2}, {9, -0.25, 9, 5.75}, {-7, 2, 8, -4}};
 
 template <class K>
 std::vector<nvis::ExactVector<10>> sorted_vertices(const nvis::LineCone<K, 4>& c) {

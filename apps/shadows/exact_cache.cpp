@@ -16,8 +16,8 @@ constexpr std::uint32_t kVersion = 2;  // 2: structures in visibility format 2
 constexpr std::size_t kHeader = 8 + 4 + 8 + 1 + 4 + 4, kPerPair = 1 + 8;
 
 [[noreturn]] void damaged(const std::string& path, const std::string& what) {
-  throw Error("shadows.cache_damaged", path + ": the exact method's cache file is damaged (" + what +
-                                           "); delete it to rebuild");
+  throw Error("shadows.cache_damaged",
+              path + ": the exact method's cache file is damaged (" + what + "); delete it to rebuild");
 }
 
 std::string slurp(const std::string& path) {
@@ -65,7 +65,8 @@ std::optional<std::vector<CacheEntry>> read_cache(const std::string& path, const
   const std::uint64_t hash = r.u64();
   const bool certified = r.u8() == 1;
   const std::uint32_t lights = r.u32(), faces = r.u32();
-  if (hash != key.hash || certified != key.certified || lights != key.lights || faces != key.faces) return std::nullopt;
+  if (hash != key.hash || certified != key.certified || lights != key.lights || faces != key.faces)
+    return std::nullopt;
   const std::size_t pairs = std::size_t(lights) * faces;
   if ((d.size() - 8 - kHeader) / kPerPair < pairs) damaged(path, "its pair table ends early");
   std::vector<CacheEntry> out(pairs);

@@ -52,7 +52,8 @@ void build_all(const ExactVisibility<K>& vis, int threads) {
 
 template <class K>
 CacheKey cache_key(const scene::Scene& s) {
-  return {scene::geometry_hash(s), K::certified, std::uint32_t(s.lights.size()), std::uint32_t(s.faces.size())};
+  return {scene::geometry_hash(s), K::certified, std::uint32_t(s.lights.size()),
+          std::uint32_t(s.faces.size())};
 }
 
 // Deserializing rebuilds each pair's shaft, which costs as much as a
@@ -69,8 +70,8 @@ bool load(ExactVisibility<K>& vis, const scene::Scene& s, const std::string& pat
     try {
       vis.adopt(i, (*entries)[i].kind, (*entries)[i].data);
     } catch (const Error& e) {
-      throw Error("shadows.cache_damaged", path + ": pair " + std::to_string(i) + ": " + e.what() +
-                                               "; delete the file to rebuild");
+      throw Error("shadows.cache_damaged",
+                  path + ": pair " + std::to_string(i) + ": " + e.what() + "; delete the file to rebuild");
     }
   });
   return true;
@@ -105,7 +106,8 @@ ExactMethod make(const scene::Scene& s, const ExactOptions& o) {
 
 ExactMethod make_exact_method(const scene::Scene& scene, const ExactOptions& options) {
   if (options.precompute != "all" && options.precompute != "visible")
-    throw Error("shadows.precompute", "--precompute must be all or visible, not '" + options.precompute + "'");
+    throw Error("shadows.precompute",
+                "--precompute must be all or visible, not '" + options.precompute + "'");
   if (options.kernel == "filtered") return make<Filtered>(scene, options);
   if (options.kernel == "exact") return make<Exact>(scene, options);
   if (options.kernel == "double") return make<Double>(scene, options);

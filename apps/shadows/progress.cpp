@@ -27,7 +27,9 @@ Progress::Progress(std::string label, std::uint64_t total, std::string unit)
       start_(Clock::now()),
       interactive_(isatty(fileno(stderr)) != 0) {}
 
-Progress::~Progress() { finish(); }
+Progress::~Progress() {
+  finish();
+}
 
 void Progress::advance(std::uint64_t n) {
   const std::uint64_t done = done_.fetch_add(n) + n;
@@ -55,9 +57,9 @@ void Progress::draw(std::uint64_t done, double elapsed) {
   for (int i = 0; i < int(f * width); ++i) bar[std::size_t(i)] = '=';
   const double rate = done / elapsed;
   const std::string eta = rate > 0 ? format_duration(double(total_ - done) / rate) : "?";
-  std::fprintf(stderr, "%s%s [%s] %3.0f%% %.3g %s/s, elapsed %s, ETA %s%s", interactive_ ? "\r" : "", label_.c_str(),
-               bar.c_str(), 100 * f, rate, unit_.c_str(), format_duration(elapsed).c_str(), eta.c_str(),
-               interactive_ ? " " : "\n");
+  std::fprintf(stderr, "%s%s [%s] %3.0f%% %.3g %s/s, elapsed %s, ETA %s%s", interactive_ ? "\r" : "",
+               label_.c_str(), bar.c_str(), 100 * f, rate, unit_.c_str(), format_duration(elapsed).c_str(),
+               eta.c_str(), interactive_ ? " " : "\n");
   std::fflush(stderr);
   shown_ = true;
 }

@@ -121,10 +121,10 @@ struct Filtered {
       RoundingGuard guard;
       out.iv = normalized<DOut>(f(As<Interval>{}, in.best()...));
     }
-    out.ex = std::make_shared<const LazyExact<DOut>>(std::function<ExactVector<DOut>()>([f, ex = std::make_tuple(in.ex...)] {
-      return std::apply(
-          [&f](const auto&... e) { return Exact::apply<DOut>(f, e->get()...); }, ex);
-    }));
+    out.ex = std::make_shared<const LazyExact<DOut>>(
+        std::function<ExactVector<DOut>()>([f, ex = std::make_tuple(in.ex...)] {
+          return std::apply([&f](const auto&... e) { return Exact::apply<DOut>(f, e->get()...); }, ex);
+        }));
     return out;
   }
 

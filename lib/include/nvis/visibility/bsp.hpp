@@ -40,8 +40,8 @@ struct BuildOptions {
 };
 
 struct BuildStats {
-  std::size_t culled_empty = 0;   // (piece, occluder) pairs with empty O'
-  std::size_t culled_shaft = 0;   // ... whose blocked set misses the piece's cone
+  std::size_t culled_empty = 0;  // (piece, occluder) pairs with empty O'
+  std::size_t culled_shaft = 0;  // ... whose blocked set misses the piece's cone
   std::size_t inner_nodes = 0, leaves = 0;
   std::size_t visible_leaves = 0, occluded_leaves = 0, empty_leaves = 0;
 };

@@ -54,10 +54,11 @@ namespace detail {
 // The point of edge v w where the line u vanishes (signs of opposite
 // strict sides): |u.v| w + |u.w| v, a positive combination; its enclosure
 // holds the exact point whatever the dot products' intervals are.
-inline std::array<Interval, 3> chart_crossing(const ChartVertex& v, const Interval& dv, int sv, const ChartVertex& w,
-                                              const Interval& dw) {
+inline std::array<Interval, 3> chart_crossing(const ChartVertex& v, const Interval& dv, int sv,
+                                              const ChartVertex& w, const Interval& dw) {
   std::array<Interval, 3> x;
-  for (std::size_t i = 0; i < 3; ++i) x[i] = sv > 0 ? dv * w.iv[i] - dw * v.iv[i] : dw * v.iv[i] - dv * w.iv[i];
+  for (std::size_t i = 0; i < 3; ++i)
+    x[i] = sv > 0 ? dv * w.iv[i] - dw * v.iv[i] : dw * v.iv[i] - dv * w.iv[i];
   return normalized<3>(x);
 }
 

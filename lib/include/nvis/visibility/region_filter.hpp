@@ -35,7 +35,9 @@ namespace nvis {
 
 // Kernels that can give an interval enclosure of a vector (the certified ones).
 template <class K>
-concept EnclosingKernel = requires(const typename K::template Vec<4>& v) { K::template enclosure<4>(v); };
+concept EnclosingKernel = requires(const typename K::template Vec<4>& v) {
+  K::template enclosure<4>(v);
+};
 
 template <EnclosingKernel K>
 class PolygonFilter {
@@ -52,8 +54,8 @@ class PolygonFilter {
     std::vector<ExactVector<3>> corners;  // the piece's part of A, in cyclic order
     std::vector<LineVec<K, 3>> cone;      // facets to clip by (pairs with several cones), or none
     int sigma_a = 1;
-    std::vector<Restriction> cone_maps;   // filled by the filter
-    ChartPolygon polygon;                 // the corners' enclosures, filled by the filter
+    std::vector<Restriction> cone_maps;  // filled by the filter
+    ChartPolygon polygon;                // the corners' enclosures, filled by the filter
   };
 
   // `drop`, `sign`: the chart of H_A (RegionQuery::chart_covector).
@@ -65,7 +67,8 @@ class PolygonFilter {
     for (auto& r : roots_) {
       for (const auto& h : r.cone) r.cone_maps.push_back(restriction(K::template enclosure<6>(h)));
       for (std::uint32_t i = 0; i < r.corners.size(); ++i)
-        r.polygon.push_back({nvis::enclosure<3>(r.corners[i]), std::int32_t(i), {}, {}, {ChartLine::Kind::RootEdge, i}});
+        r.polygon.push_back(
+            {nvis::enclosure<3>(r.corners[i]), std::int32_t(i), {}, {}, {ChartLine::Kind::RootEdge, i}});
     }
   }
 
@@ -83,7 +86,8 @@ class PolygonFilter {
   std::optional<std::vector<ChartPolygon>> visible(const Point<3>& p) const {
     Query q{*this, p};
     RoundingGuard guard;
-    const Sign ap = q.sign_of(dot(ha_, q.P), [&] { return Exact::sign_dot<4>(K::exact(s_.shaft.ha), q.exact_p()); });
+    const Sign ap =
+        q.sign_of(dot(ha_, q.P), [&] { return Exact::sign_dot<4>(K::exact(s_.shaft.ha), q.exact_p()); });
     std::vector<ChartPolygon> seen;
     for (std::size_t k = 0; k < roots_.size(); ++k) {
       const Root& root = roots_[k];
@@ -143,7 +147,8 @@ class PolygonFilter {
     }
 
     std::array<Interval, 3> line_iv(ChartLine l, std::size_t root) const {
-      return restricted(l.kind == ChartLine::Kind::Plane ? f.planes_[l.index] : f.roots_[root].cone_maps[l.index]);
+      return restricted(l.kind == ChartLine::Kind::Plane ? f.planes_[l.index]
+                                                         : f.roots_[root].cone_maps[l.index]);
     }
 
     // Exact lines are computed once per query: a vertex's two lines serve
@@ -156,7 +161,8 @@ class PolygonFilter {
       if (l.kind == ChartLine::Kind::RootEdge) {
         exact_lines->emplace_back(l, cross(c[l.index], c[(l.index + 1) % c.size()]));
       } else {
-        const auto& h = l.kind == ChartLine::Kind::Plane ? f.s_.planes[l.index] : f.roots_[root].cone[l.index];
+        const auto& h =
+            l.kind == ChartLine::Kind::Plane ? f.s_.planes[l.index] : f.roots_[root].cone[l.index];
         exact_lines->emplace_back(l, f.chart(through(K::exact(h), exact_p()), K::exact(f.s_.shaft.ha)));
       }
       return exact_lines->back().second;
@@ -278,7 +284,8 @@ class PolygonFilter {
     using T = std::decay_t<decltype(u[0])>;
     std::array<T, 3> t;
     for (std::size_t k = 0, j = 0; k < 4; ++k)
-      if (k != drop_) t[j++] = sign_ > 0 ? T(a[drop_] * u[k] - u[drop_] * a[k]) : T(u[drop_] * a[k] - a[drop_] * u[k]);
+      if (k != drop_)
+        t[j++] = sign_ > 0 ? T(a[drop_] * u[k] - u[drop_] * a[k]) : T(u[drop_] * a[k] - a[drop_] * u[k]);
     return t;
   }
 
