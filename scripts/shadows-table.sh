@@ -1,24 +1,24 @@
 #!/bin/sh
 # The seed paper's Fig. 3 table for the bundled scenes: polygons, BSP inner
 # nodes in total, precomputation time, exact render time, 256-spp render
-# time, and RMSE/PSNR of both images against the 4096-spp reference, as a
-# Markdown table on stdout. Each scene runs `nvis shadows --method both`
+# time, and RMSE/PSNR of both images against the 4096-spp reference, with
+# CPU seconds and the run's peak memory, as a Markdown table on stdout. Each scene runs `nvis shadows --method both`
 # into out/table-<scene>/ (reference and visibility cache are reused there
 # while the scene is unchanged; delete the folder to measure from scratch).
 #   NVIS_BIN     the nvis or nvis-shadows binary (default build/release/bin/nvis);
 #                both take the subcommand "shadows"
 #   NVIS_SCENES  scene names under scenes/ (default "cornell default")
 #   NVIS_PRECOMPUTE  all or visible (default all)
-# Times are wall clock on a possibly shared machine; results.json also
-# has the CPU seconds.
+# Times are wall clock (CPU seconds in parentheses) on a possibly shared
+# machine; the precomputation's CPU is its build thread-seconds.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${NVIS_BIN:-$root/build/release/bin/nvis}
 scenes=${NVIS_SCENES:-"cornell default"}
 precompute=${NVIS_PRECOMPUTE:-all}
 
-echo "| scene | polygons | BSP inner nodes | precomputation [s] | exact render [s] | 256 spp [s] | RMSE exact | PSNR exact [dB] | RMSE 256 spp | PSNR 256 spp [dB] |"
-echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+echo "| scene | polygons | BSPs | BSP inner nodes | precomputation [s] | exact render [s] | 256 spp [s] | RMSE exact | PSNR exact [dB] | RMSE 256 spp | PSNR 256 spp [dB] | peak memory [MiB] |"
+echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
 for s in $scenes; do
   out=$root/out/table-$s
   "$bin" shadows "$root/scenes/$s.json" --out "$out" --method both --spp 256 --reference 4096 \
@@ -26,9 +26,10 @@ for s in $scenes; do
   jq -r --arg s "$s" '
     (.images[] | select(.name == "exact")) as $e
     | (.images[] | select(.name == "sampled_256spp")) as $m
-    | "| \($s) | \(.polygons) | \(.exact.bsp_inner_nodes) | \(.exact.precompute_seconds * 100 | round / 100)"
-      + (if .exact.from_cache then " (cached)" else "" end)
-      + " | \($e.seconds * 100 | round / 100) | \($m.seconds * 100 | round / 100)"
+    | def r2: . * 100 | round / 100;
+    "| \($s) | \(.polygons) | \(.exact.structures) | \(.exact.bsp_inner_nodes) | \(.exact.precompute_seconds | r2)"
+      + (if .exact.from_cache then " (cached)" else " (\(.exact.build_thread_seconds | r2))" end)
+      + " | \($e.seconds | r2) (\($e.cpu_seconds | r2)) | \($m.seconds | r2) (\($m.cpu_seconds | r2))"
       + " | \($e.rmse * 1e5 | round / 1e5) | \($e.psnr * 100 | round / 100)"
-      + " | \($m.rmse * 1e5 | round / 1e5) | \($m.psnr * 100 | round / 100) |"' "$out/results.json"
+      + " | \($m.rmse * 1e5 | round / 1e5) | \($m.psnr | r2) | \(.peak_rss_mib | round) |"' "$out/results.json"
 done
