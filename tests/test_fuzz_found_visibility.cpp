@@ -1,7 +1,6 @@
 // Regressions found by the visibility generators of nvis-fuzz
 // (fuzz/nvis_fuzz/check_visibility.hpp), reduced by hand.
 #include <catch2/catch.hpp>
-
 #include <cstddef>
 #include <vector>
 
@@ -111,15 +110,17 @@ TEST_CASE("fuzz found: Filtered and Exact find the same shared planes and build 
                  {P{{-0x1.4p+62, 0x1p+62}, {-0x1.87e83p+80, -0x1.a1834p+80}}}, prune);
   }
   SECTION("case 342") {
-    same_tree<2>(P{{0x1.35ba395f2ce4p+89, 0x1.987348f070ffp+88}, {0x1p+41, -0x1.cp+42}},
-                 P{{0x1.35ba395f2ce6p+89, 0x1.987348f070ffp+88}, {0x1.35ba395f2ce7p+87, 0x1.987348f070eap+86}},
-                 {P{{0x1p+42, -0x1p+42}, {0x1.8328c7b6f81fp+89, 0x1.fe901b2c8d3fcp+88}}}, prune);
+    same_tree<2>(
+        P{{0x1.35ba395f2ce4p+89, 0x1.987348f070ffp+88}, {0x1p+41, -0x1.cp+42}},
+        P{{0x1.35ba395f2ce6p+89, 0x1.987348f070ffp+88}, {0x1.35ba395f2ce7p+87, 0x1.987348f070eap+86}},
+        {P{{0x1p+42, -0x1p+42}, {0x1.8328c7b6f81fp+89, 0x1.fe901b2c8d3fcp+88}}}, prune);
   }
   SECTION("case 499") {
-    same_tree<2>(P{{-0x1.efaaa2e612b6p+108, 0x1.ef47ccd12dc8p+107}, {0x0p+0, -0x1p+60}},
-                 P{{-0x1.f5545cc257ap+103, -0x1.0b8332ed23p+103}, {-0x1.cp+62, 0x1.8p+61}},
-                 {P{{-0x1.efaaa2e612bdp+107, 0x1.ef47ccd12dcep+106}, {0x1.efaaa2e612bdp+105, -0x1.ef47ccd12de2p+104}}},
-                 prune);
+    same_tree<2>(
+        P{{-0x1.efaaa2e612b6p+108, 0x1.ef47ccd12dc8p+107}, {0x0p+0, -0x1p+60}},
+        P{{-0x1.f5545cc257ap+103, -0x1.0b8332ed23p+103}, {-0x1.cp+62, 0x1.8p+61}},
+        {P{{-0x1.efaaa2e612bdp+107, 0x1.ef47ccd12dcep+106}, {0x1.efaaa2e612bdp+105, -0x1.ef47ccd12de2p+104}}},
+        prune);
   }
   SECTION("case 787") {
     same_tree<2>(P{{0x1.20917cp+89, 0x1.7323848p-32}, {0x1.1fe97faap+89, 0x1.73f22aacp-32}},
