@@ -55,8 +55,9 @@ class RegionQuery {
   using Filter = typename FilterFor<K, n>::type;
 
   // `canonical`: round output vertices from exact values (rounded()), so
-  // that every certified kernel prints the same doubles.
-  explicit RegionQuery(const VisibilityStructure<K, n>& s, bool canonical = false)
+  // that every certified kernel prints the same doubles. `filter`: run the
+  // interval filter where it applies (off only to measure it).
+  explicit RegionQuery(const VisibilityStructure<K, n>& s, bool canonical = false, bool filter = true)
       : s_(s), canonical_(canonical) {
     const auto a = rounded<K, n + 1>(s.shaft.ha, true);
     for (std::size_t k = 1; k < n; ++k)
@@ -68,7 +69,8 @@ class RegionQuery {
     for (const auto& v : vertex_vecs<K, n>(s.shaft.B)) centroid_ = centroid_ ? K::add(*centroid_, v) : v;
     if constexpr (n == 3 && EnclosingKernel<K>) {
       auto roots = filter_roots();
-      if (!canonical && PolygonFilter<K>::applies(roots)) filter_.emplace(s, drop_, sign_, std::move(roots));
+      if (filter && !canonical && PolygonFilter<K>::applies(roots))
+        filter_.emplace(s, drop_, sign_, std::move(roots));
     }
   }
 
