@@ -9,7 +9,7 @@
 // exact descent builds. This is geogram's filter -> exact pipeline lifted
 // from one predicate to a whole query: the kernel's lazily exact vertices
 // cost allocations, and a renderer asks once per pixel (seed paper, Sect.
-// 5.2.2; measured in docs/shadows.md). It declines only where a node's
+// 5.2.1; measured in docs/shadows.md). It declines only where a node's
 // hyperplane holds every line of the region (p on an occluder's
 // hyperplane), which RegionQuery decides from moved points.
 //
