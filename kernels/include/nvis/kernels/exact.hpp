@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstddef>
+#include <span>
 
 #include "nvis/kernels/exact_enclosure.hpp"
 #include "nvis/kernels/exact_vector.hpp"
@@ -48,6 +49,12 @@ struct Exact {
   template <std::size_t D>
   static Sign sign_dot(const Vec<D>& a, const Vec<D>& b) {
     return static_cast<Sign>(sgn(exact_dot<D>(a, b)));
+  }
+
+  // sign_dot(h, v) for every v (one call per classification of a split).
+  template <std::size_t D>
+  static void sign_dots(const Vec<D>& h, std::span<const Vec<D>> vs, std::span<Sign> out) {
+    for (std::size_t i = 0; i < vs.size(); ++i) out[i] = sign_dot<D>(h, vs[i]);
   }
 
   template <std::size_t D>

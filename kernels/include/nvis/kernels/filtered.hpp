@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <tuple>
 
 #include "nvis/kernels/exact.hpp"
@@ -30,6 +31,7 @@
 #include "nvis/kernels/number_tag.hpp"
 #include "nvis/kernels/perm_double.hpp"
 #include "nvis/kernels/sign.hpp"
+#include "nvis/kernels/support.hpp"
 
 namespace nvis {
 
@@ -39,8 +41,15 @@ struct FilteredVec {
   std::shared_ptr<const LazyExact<D>> ex;
 
   const ExactVector<D>& exact() const { return ex->get(); }
-  // The tighter of the two enclosures: the exact value's once it is known.
-  const std::array<Interval, D>& best() const { return ex->evaluated() ? ex->tight() : iv; }
+  // The tightest enclosure known: the exact value's once it is known, else
+  // the one re-derived from the support once that was made, else iv.
+  const std::array<Interval, D>& best() const {
+    if (ex->evaluated()) return ex->tight();
+    return ex->sharpened() ? ex->sharp() : iv;
+  }
+  // Re-derive the enclosure from the support (once); true when that made a
+  // new one.
+  bool sharpen() const { return !ex->evaluated() && ex->sharpen(); }
 };
 
 // How many signs each stage decided; for benchmarks and the fuzz reports.
@@ -59,6 +68,8 @@ struct Filtered {
   // Determinant predicates may first try a column-maxima static filter
   // (geometry/orientation.hpp), cheaper than PermDouble's bookkeeping.
   static constexpr bool determinant_filter = true;
+  // combine may be told the hyperplanes the new ray lies on (support.hpp).
+  static constexpr bool uses_support = true;
 
   template <std::size_t D>
   using Vec = FilteredVec<D>;
@@ -128,16 +139,13 @@ struct Filtered {
     return out;
   }
 
+  // Intervals; when they are unsure and an operand can be re-derived from
+  // its support, intervals again; exact last.
   template <class F, std::size_t... Ds>
   static Sign sign_apply(F f, const Vec<Ds>&... in) {
-    {
-      RoundingGuard guard;
-      const IntervalSign s = interval_sign(f(As<Interval>{}, in.best()...));
-      if (s.certain) {
-        ++filter_stats().interval_hits;
-        return s.sign;
-      }
-    }
+    if (const auto s = interval_apply(f, in...)) return *s;
+    if ((in.sharpen() | ...))
+      if (const auto s = interval_apply(f, in...)) return *s;
     ++filter_stats().exact_calls;
     return Exact::sign_apply(f, in.exact()...);
   }
@@ -146,18 +154,39 @@ struct Filtered {
   static Sign sign_dot(const Vec<D>& a, const Vec<D>& b) {
     {
       RoundingGuard guard;
-      const IntervalSign s = interval_sign(dot_iv<D>(a.best(), b.best()));
-      if (s.certain) {
-        ++filter_stats().interval_hits;
-        return s.sign;
-      }
+      if (const auto s = interval_dot<D>(a, b)) return *s;
     }
-    ++filter_stats().exact_calls;
-    return Exact::sign_dot<D>(a.exact(), b.exact());
+    return sign_dot_unsure<D>(a, b);
+  }
+
+  // sign_dot(h, v) for every v, under one rounding-mode switch (which costs
+  // about as much as a 6-dimensional interval dot product).
+  template <std::size_t D>
+  static void sign_dots(const Vec<D>& h, std::span<const Vec<D>> vs, std::span<Sign> out) {
+    std::size_t i = 0;
+    while (i < vs.size()) {
+      {
+        RoundingGuard guard;
+        for (; i < vs.size(); ++i) {
+          const auto s = interval_dot<D>(h, vs[i]);
+          if (!s) break;
+          out[i] = *s;
+        }
+      }
+      // An unsure sign sharpens or goes exact outside the guard.
+      if (i < vs.size()) out[i] = sign_dot_unsure<D>(h, vs[i]), ++i;
+    }
   }
 
   template <std::size_t D>
   static Vec<D> combine(const Vec<D>& h, const Vec<D>& r1, const Vec<D>& r2) {
+    return combine<D>(h, r1, r2, Support<D>{});
+  }
+
+  // The same, told the hyperplanes the new ray lies on: when a later sign is
+  // unsure, its enclosure is re-derived from them (null_vector.hpp).
+  template <std::size_t D>
+  static Vec<D> combine(const Vec<D>& h, const Vec<D>& r1, const Vec<D>& r2, Support<D> support) {
     Vec<D> out;
     {
       RoundingGuard guard;
@@ -168,9 +197,7 @@ struct Filtered {
       for (std::size_t i = 0; i < D; ++i) w[i] = c1 * b[i] - c2 * a[i];
       out.iv = normalized<D>(w);
     }
-    auto hp = h.ex, p1 = r1.ex, p2 = r2.ex;
-    out.ex = std::make_shared<const LazyExact<D>>(std::function<ExactVector<D>()>(
-        [hp, p1, p2] { return exact_combine<D>(hp->get(), p1->get(), p2->get()); }));
+    out.ex = std::make_shared<const LazyExact<D>>(h.ex, r1.ex, r2.ex, std::move(support));
     return out;
   }
 
@@ -197,8 +224,9 @@ struct Filtered {
   template <std::size_t D>
   static std::array<double, D> approx(const Vec<D>& a) {
     if (a.ex->evaluated()) return Exact::approx<D>(a.exact());
+    const auto& e = a.best();
     std::array<double, D> out;
-    for (std::size_t i = 0; i < D; ++i) out[i] = (a.iv[i].inf() + a.iv[i].sup()) / 2;
+    for (std::size_t i = 0; i < D; ++i) out[i] = (e[i].inf() + e[i].sup()) / 2;
     return out;
   }
 
@@ -217,6 +245,34 @@ struct Filtered {
 
  private:
   static constexpr int shallow_depth = 3;
+
+  // Under a RoundingGuard.
+  template <std::size_t D>
+  static std::optional<Sign> interval_dot(const Vec<D>& a, const Vec<D>& b) {
+    const IntervalSign s = interval_sign(dot_iv<D>(a.best(), b.best()));
+    if (!s.certain) return std::nullopt;
+    ++filter_stats().interval_hits;
+    return s.sign;
+  }
+
+  template <std::size_t D>
+  static Sign sign_dot_unsure(const Vec<D>& a, const Vec<D>& b) {
+    if (a.sharpen() | b.sharpen()) {
+      RoundingGuard guard;
+      if (const auto s = interval_dot<D>(a, b)) return *s;
+    }
+    ++filter_stats().exact_calls;
+    return Exact::sign_dot<D>(a.exact(), b.exact());
+  }
+
+  template <class F, std::size_t... Ds>
+  static std::optional<Sign> interval_apply(F& f, const Vec<Ds>&... in) {
+    RoundingGuard guard;
+    const IntervalSign s = interval_sign(f(As<Interval>{}, in.best()...));
+    if (!s.certain) return std::nullopt;
+    ++filter_stats().interval_hits;
+    return s.sign;
+  }
 
   template <class F>
   static std::optional<Sign> interval_stage(F& f) {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <span>
 
 #include "nvis/kernels/number_tag.hpp"
 #include "nvis/kernels/sign.hpp"
@@ -54,6 +55,12 @@ struct FloatingKernel {
   template <std::size_t D>
   static Sign sign_dot(const Vec<D>& a, const Vec<D>& b) {
     return sign_of(dot<D>(a, b));
+  }
+
+  // sign_dot(h, v) for every v (one call per classification of a split).
+  template <std::size_t D>
+  static void sign_dots(const Vec<D>& h, std::span<const Vec<D>> vs, std::span<Sign> out) {
+    for (std::size_t i = 0; i < vs.size(); ++i) out[i] = sign_dot<D>(h, vs[i]);
   }
 
   // (h.r1) r2 - (h.r2) r1, rescaled by a power of two so that chains of

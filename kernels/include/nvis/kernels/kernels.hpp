@@ -7,7 +7,11 @@
 //   K::apply<DOut>(f, vecs...)  a vector from a polynomial map of vectors
 //   K::sign_apply(f, vecs...)   sign of a polynomial of vectors
 //   K::sign_dot(a, b)           sign of the inner product
+//   K::sign_dots<D>(h, vs, out) sign_dot(h, v) for each v of a span
 //   K::combine(h, r1, r2)       (h.r1) r2 - (h.r2) r1: where h cuts r1 r2
+//   K::combine<D>(h, r1, r2, support), only when uses_support<K>: the same,
+//                               told the hyperplanes the result lies on
+//                               (support.hpp)
 //   K::add, K::negate, K::approx
 // Double and Mpfr<bits> may be wrong; Filtered and Exact never are, and
 // always agree (docs/kernels.md).

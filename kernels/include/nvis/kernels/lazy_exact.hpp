@@ -4,31 +4,39 @@
 // recipe is dropped after use so that a long chain of constructions does not
 // keep its whole history alive (CGAL Epeck's lazy-exact scheme, with the
 // interval kept beside it in the vector itself).
+//
+// A combine's recipe is its three parents, held directly rather than in a
+// std::function: the closure of three shared pointers does not fit
+// std::function's small buffer, so it cost a second allocation per
+// constructed vertex. A vertex made by a split also keeps the hyperplanes it
+// lies on (support.hpp), from which a tight enclosure can be re-derived
+// without the exact value (null_vector.hpp).
+#include <array>
+#include <atomic>
 #include <functional>
 #include <memory>
-#include <atomic>
 #include <mutex>
 
 #include "nvis/kernels/exact_enclosure.hpp"
 #include "nvis/kernels/exact_vector.hpp"
+#include "nvis/kernels/null_vector.hpp"
+#include "nvis/kernels/support.hpp"
 
 namespace nvis {
 
 template <std::size_t D>
 class LazyExact {
  public:
+  using Parent = std::shared_ptr<const LazyExact>;
+
   explicit LazyExact(std::function<ExactVector<D>()> recipe) : recipe_(std::move(recipe)) {}
   explicit LazyExact(ExactVector<D> value) : value_(std::move(value)), tight_(enclosure<D>(value_)), ready_(true) {}
+  // combine(h, r1, r2) = (h.r1) r2 - (h.r2) r1, on the ray described by `support` (may be empty).
+  LazyExact(Parent h, Parent r1, Parent r2, Support<D> support)
+      : parents_{std::move(h), std::move(r1), std::move(r2)}, support_(std::move(support)) {}
 
   const ExactVector<D>& get() const {
-    if (!ready_) {
-      std::call_once(once_, [this] {
-        value_ = recipe_();
-        tight_ = enclosure<D>(value_);
-        recipe_ = nullptr;
-        ready_ = true;
-      });
-    }
+    if (!ready_) std::call_once(once_, [this] { evaluate(); });
     return value_;
   }
 
@@ -37,12 +45,44 @@ class LazyExact {
   // The tight enclosure of the exact value; only once evaluated().
   const std::array<Interval, D>& tight() const { return tight_; }
 
+  // The enclosure re-derived from the support; only once sharpened().
+  bool sharpened() const { return sharp_state_ == State::Sharp; }
+  const std::array<Interval, D>& sharp() const { return sharp_; }
+
+  // Re-derive the enclosure from the support, once; true when this call
+  // made one (so a sign worth retrying).
+  bool sharpen() const {
+    if (!support_ || sharp_state_ != State::Untried) return false;
+    bool made = false;
+    std::call_once(sharp_once_, [this, &made] {
+      if (const auto x = null_vector<D>(support_)) {
+        sharp_ = *x;
+        made = true;
+      }
+      sharp_state_ = made ? State::Sharp : State::Failed;
+    });
+    return made;
+  }
+
  private:
-  mutable std::once_flag once_;
+  enum class State { Untried, Sharp, Failed };
+
+  void evaluate() const {
+    value_ = recipe_ ? recipe_() : exact_combine<D>(parents_[0]->get(), parents_[1]->get(), parents_[2]->get());
+    tight_ = enclosure<D>(value_);
+    recipe_ = nullptr;
+    for (auto& p : parents_) p.reset();
+    ready_ = true;
+  }
+
+  mutable std::once_flag once_, sharp_once_;
   mutable std::function<ExactVector<D>()> recipe_;
+  mutable std::array<Parent, 3> parents_;
+  Support<D> support_;
   mutable ExactVector<D> value_;
-  mutable std::array<Interval, D> tight_;
+  mutable std::array<Interval, D> tight_, sharp_;
   mutable std::atomic<bool> ready_{false};
+  mutable std::atomic<State> sharp_state_{State::Untried};
 };
 
 }  // namespace nvis

@@ -7,10 +7,12 @@
 // and edges stored, never with the full face lattice.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "nvis/kernels/sign.hpp"
+#include "nvis/kernels/support.hpp"
 #include "nvis/polytope/cone.hpp"
 
 namespace nvis {
@@ -99,17 +101,43 @@ struct SplitPart {
   }
 };
 
+// The supports of the cut vertices (support.hpp): each lies on h and on the
+// facets common to its edge's ends, and strictly inside every other facet
+// of the cone (a facet holding a positive combination of two points of the
+// cone holds both); the first of those is its witness.
+template <std::size_t D, class K>
+std::shared_ptr<const SupportTable<D>> support_table(const Cone<D, K>& cone, const typename K::template Vec<D>& h,
+                                                     const std::vector<IndexSet>& cut_on) {
+  auto t = std::make_shared<SupportTable<D>>();
+  t->planes.reserve(cone.num_facets() + 1);
+  for (const auto& f : cone.facets()) t->planes.push_back(K::template enclosure<D>(f));
+  const auto hi = static_cast<std::uint32_t>(cone.num_facets());
+  t->planes.push_back(K::template enclosure<D>(h));
+  t->start.reserve(cut_on.size() + 1);
+  t->witness.reserve(cut_on.size());
+  for (const IndexSet& on : cut_on) {
+    t->start.push_back(static_cast<std::uint32_t>(t->on.size()));
+    t->on.push_back(hi);  // h first: the common facets alone have rank D - 2
+    on.for_each([&](std::size_t f) { t->on.push_back(static_cast<std::uint32_t>(f)); });
+    std::uint32_t w = 0;
+    while (w < hi && on.contains(w)) ++w;  // w < hi for every valid cone
+    t->witness.push_back(w);
+  }
+  t->start.push_back(static_cast<std::uint32_t>(t->on.size()));
+  return t;
+}
+
 }  // namespace detail
 
 template <std::size_t D, class K>
 SplitResult<D, K> split(const Cone<D, K>& cone, const typename K::template Vec<D>& h) {
   using Vec = typename K::template Vec<D>;
   std::vector<Sign> sign(cone.num_vertices());
+  K::template sign_dots<D>(h, cone.vertices(), sign);
   bool pos = false, neg = false;
-  for (std::size_t v = 0; v < cone.num_vertices(); ++v) {
-    sign[v] = K::sign_dot(h, cone.vertex(v));
-    pos = pos || sign[v] == Sign::Positive;
-    neg = neg || sign[v] == Sign::Negative;
+  for (const Sign s : sign) {
+    pos = pos || s == Sign::Positive;
+    neg = neg || s == Sign::Negative;
   }
   // A hyperplane that leaves every vertex on one closed side cuts nothing:
   // it meets the cone at most in a proper face, which is not a new facet.
@@ -125,10 +153,18 @@ SplitResult<D, K> split(const Cone<D, K>& cone, const typename K::template Vec<D
   for (const Edge& e : cone.edges()) {
     const Sign a = sign[e[0]], b = sign[e[1]];
     if (a == Sign::Zero || b == Sign::Zero || a == b) continue;
-    const std::uint32_t p = a == Sign::Positive ? e[0] : e[1], q = a == Sign::Positive ? e[1] : e[0];
-    cut_vertex.push_back(K::combine(h, cone.vertex(p), cone.vertex(q)));
-    cut_on.push_back(cone.facets_of(p) & cone.facets_of(q));
-    cut_edge.push_back(e);
+    cut_on.push_back(cone.facets_of(e[0]) & cone.facets_of(e[1]));
+    cut_edge.push_back(a == Sign::Positive ? e : Edge{e[1], e[0]});
+  }
+  std::shared_ptr<const SupportTable<D>> table;
+  if constexpr (uses_support<K>) table = detail::support_table<D, K>(cone, h, cut_on);
+  cut_vertex.reserve(cut_edge.size());
+  for (std::size_t c = 0; c < cut_edge.size(); ++c) {
+    const Vec &p = cone.vertex(cut_edge[c][0]), &q = cone.vertex(cut_edge[c][1]);
+    if constexpr (uses_support<K>)
+      cut_vertex.push_back(K::template combine<D>(h, p, q, Support<D>{table, static_cast<std::uint32_t>(c)}));
+    else
+      cut_vertex.push_back(K::combine(h, p, q));
   }
   SplitResult<D, K> out;
   out.positive = detail::SplitPart<D, K>{cone, sign, cut_vertex, cut_on, cut_edge, Sign::Positive}.build(h);
