@@ -41,6 +41,15 @@ endforeach()
 add_test(NAME nvis-fuzz-visibility-smoke COMMAND nvis-fuzz --visibility only --seed 2 --cases 20 --dim 2 --max-seconds 10)
 set_tests_properties(nvis-fuzz-visibility-smoke PROPERTIES LABELS "fast" TIMEOUT 300)
 
+# Each libFuzzer target also builds, on demand, as <target>_replay: the same
+# code with the normal toolchain and a standalone main, to rerun an artifact
+# at Release speed (make fuzz_polytopes_double_replay).
+foreach(name IN ITEMS fuzz_predicates fuzz_vec_ops fuzz_faces fuzz_polytopes fuzz_polytopes_double fuzz_visibility)
+  add_executable(${name}_replay EXCLUDE_FROM_ALL targets/${name}.cpp targets/replay_main.cpp)
+  target_link_libraries(${name}_replay PRIVATE nvis_fuzz_checks)
+  nvis_warnings(${name}_replay)
+endforeach()
+
 option(NVIS_LIBFUZZER "Build the libFuzzer targets (needs clang)" OFF)
 if(NVIS_LIBFUZZER)
   set(NVIS_FUZZ_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -g)

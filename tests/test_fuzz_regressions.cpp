@@ -100,3 +100,39 @@ TEST_CASE("fuzz regression: Filtered vectors with subnormal coordinates normaliz
   }
   CHECK(nvis::Filtered::sign_dot(v, v) == nvis::Sign::Positive);
 }
+
+// minimal_polytope/n5, nvis-fuzz --seed 7 --dim 5 --case 0 --double-polytopes
+// on: two 4-simplices of dyadic points whose coordinates range over 2^-23 ..
+// 2^54. Exact's cones are small and built in milliseconds; Double's rounded
+// signs saw a perturbed cone in general position, whose double description
+// passed 287,000 rays at its 30th generator and ran for hours, within the
+// Upper-Bound cap. A floating kernel now stops at a fixed ray cap with an
+// error that names it. About 5 s in Release (the cap's last steps), so it is
+// left out of the sanitizer run.
+TEST_CASE("fuzz regression: Double's n = 5 minimal_polytope stops at the floating ray cap", "[slow]") {
+  const std::vector<Point<5>> a{{-0x1.cp+31, -0x1.8p-20, 0x1p+39, 0x1p+52, -0x1.cp+32},
+                                {0x1p+30, 0x1p-19, -0x1.8p+37, -0x1p+52, 0x1p+30},
+                                {0x1p+30, 0x1.cp-20, -0x1p+39, 0x1.8p+54, -0x1.cp+32},
+                                {0x1p+32, 0x0p+0, 0x1p+39, 0x0p+0, 0x1.4p+32},
+                                {0x0p+0, 0x1.8p-21, 0x1.8p+37, 0x1p+52, 0x1.8p+31}};
+  const std::vector<Point<5>> b{{0x1.cp+30, 0x1.ep-20, 0x1p+35, 0x1p+52, 0x1p+33},
+                                {0x1p+29, -0x1p-22, 0x1.b8p+38, 0x1.cp+51, 0x1.8p+30},
+                                {0x1p+32, -0x1p-23, 0x1.6p+38, 0x1.cp+53, 0x1p+30},
+                                {-0x1p+32, 0x0p+0, 0x1p+36, 0x1.cp+54, -0x1p+31},
+                                {-0x1p+29, 0x1.8p-21, 0x1p+38, -0x1.8p+53, -0x1p+32}};
+  const auto fa = nvis::make_face<Exact, 5>(a), fb = nvis::make_face<Exact, 5>(b);
+  const auto e = nvis::minimal_polytope<Exact, 5>(fa, fb);
+  const auto f = nvis::minimal_polytope<Filtered, 5>(fa, fb);
+  REQUIRE(f.configuration == e.configuration);
+  REQUIRE(f.polytopes().size() == e.polytopes().size());
+  for (std::size_t i = 0; i < e.polytopes().size(); ++i) {
+    CHECK(e.polytopes()[i].num_facets() < 1000);
+    CHECK(f.polytopes()[i].num_facets() == e.polytopes()[i].num_facets());
+  }
+  try {
+    const auto d = nvis::minimal_polytope<nvis::Double, 5>(fa, fb);
+    CHECK(!d.polytopes().empty());
+  } catch (const nvis::Error& err) {
+    CHECK(err.rule() == "cone.floating_limit");
+  }
+}

@@ -88,6 +88,7 @@ class DoubleDescription {
     for (std::uint32_t p : pos)
       for (std::uint32_t q : neg)
         if (test.adjacent(p, q)) {
+          check_floating_cap(rays.size());
           rays.push_back(K::combine(g, rays_[p], rays_[q]));
           tight.push_back(tight_[p] & tight_[q]);
           tight.back().insert(k);
@@ -104,10 +105,15 @@ class DoubleDescription {
 
   // The rays are the facets of the cone spanned by the k constraints so far,
   // a cone of dimension D - l (l: the lineality left), which the Upper Bound
-  // Theorem bounds (McMullen 1970). A certified kernel
-  // never exceeds the bound; an unsound one (Double) can, with inconsistent
-  // signs, grow the ray set without end, so it is stopped with an error
-  // instead of hanging (tests/test_fuzz_regressions.cpp).
+  // Theorem bounds (McMullen 1970). A certified kernel never exceeds the
+  // bound; an unsound one (Double) can, with inconsistent signs, grow the ray
+  // set without end, so it is stopped with an error instead of hanging
+  // (tests/test_fuzz_regressions.cpp). It is also held to a fixed cap: on
+  // exactly degenerate input its rounded signs see a perturbed cone in
+  // general position, whose facets are legitimately many (an n = 5 face
+  // pair that Exact settles in milliseconds passed 287,000 rays at 30
+  // generators, within the bound's 1.3 million) and whose steps then take
+  // seconds each, so the bound alone leaves it running for hours.
   void check_ray_count() const {
     if constexpr (!K::certified) {
       const std::size_t d = lineality_.size() < D ? D - lineality_.size() - 1 : 0;
@@ -117,7 +123,23 @@ class DoubleDescription {
                         std::to_string(rays_.size()) + " rays, more than a cone of " +
                         std::to_string(count_) + " generators can have");
     }
+    check_floating_cap(rays_.size());
   }
+
+  // Checked inside a step too, so that one step cannot build a huge set.
+  static void check_floating_cap(std::size_t rays) {
+    if constexpr (!K::certified)
+      if (rays > kFloatingRayLimit)
+        throw Error("cone.floating_limit", "the double description of a floating-point kernel passed " +
+                                               std::to_string(kFloatingRayLimit) +
+                                               " rays, its cap; a certified kernel (filtered) gives the exact cone");
+  }
+
+  // Over twice the most facets seen for a face pair in general position
+  // (27,878: two random 4-simplices, the largest of 40 seeded pairs of
+  // bench/stability/polytope_inputs.hpp), so that the cap stops a floating
+  // kernel only where rounding has inflated the cone.
+  static constexpr std::size_t kFloatingRayLimit = std::size_t(1) << 16;
 
   // The largest number of facets of a d-polytope with m vertices.
   static double upper_bound(std::size_t m, std::size_t d) {
