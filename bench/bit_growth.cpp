@@ -2,7 +2,8 @@
 // for n = 2..5, chains of up to NVIS_BIT_LENGTH (default 60) random splits
 // that really cut (stability/polytope_inputs.hpp), NVIS_BIT_CHAINS chains
 // per n (default 4), replayed with the Exact kernel; the chain keeps its
-// polytopes under NVIS_MAX_VERTICES vertices (polytope_inputs.hpp). After every split it
+// polytopes under NVIS_MAX_VERTICES vertices, strictly (polytope_inputs.hpp:
+// it ends when no split keeps under the cap). After every split it
 // records the largest and mean bit length of the vertices' coordinates and
 // the a-priori bound: a vertex of a cone of R^D lies on D-1 independent
 // facet hyperplanes, each an input (a facet of the minimal polytope or a
@@ -50,7 +51,13 @@ void one_chain(std::ostream& out, std::size_t chain, std::size_t length) {
   // standard ones (the split flats' random doubles still bring full bits).
   const auto shape = n == 5 ? bench::Shape::Standard : bench::Shape::Random;
   const auto faces = bench::face_pair<n>(shape, 1000 * n + chain);
-  const auto spec = bench::make_chain<n>(bench::minimal_cone<Filtered, n>(faces), length, 7000 * n + chain);
+  // Through random interior points both parts of a 2-neighborly polytope
+  // pass the cap after two splits in n = 4, 5, so there the flats pass a
+  // quarter of the way from a vertex to an interior point, cutting off small
+  // parts that a chain can follow.
+  const double toward_vertex = n >= 4 ? 0.25 : 0;
+  const auto spec = bench::make_chain<n>(bench::minimal_cone<Filtered, n>(faces), length, 7000 * n + chain,
+                                         toward_vertex, 0, true);
   std::optional<LineCone<Exact, n>> cur = bench::minimal_cone<Exact, n>(faces);
   std::size_t input = max_bits<D>(cur->facets());
   for (std::size_t step = 0; step < spec.size() && cur; ++step) {

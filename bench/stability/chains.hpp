@@ -5,7 +5,11 @@
 // (valid_cone), and
 // the followed part is compared with Exact's replay (same vertices, facets,
 // incidences and edges). An nvis::Error (or any exception) from a floating
-// kernel ends the chain as failed.
+// kernel ends the chain as failed. A floating kernel's chain whose polytope
+// outgrows Exact's (diverged) is stopped there: its combinatorics already
+// differ, and validating a polytope of thousands of vertices per step (the
+// edge check is quadratic) would take the sweep hours in n = 4 and 5.
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -25,6 +29,7 @@ inline constexpr std::size_t never = SIZE_MAX;
 struct ChainOutcome {
   std::size_t failed_at = never;            // first step with an invalid polytope or an error
   std::size_t mismatch_at = never;          // first step whose combinatorics differ from Exact's
+  std::size_t stopped_at = never;           // step at which a diverged chain was stopped
   std::vector<double> split_ns;             // time of each split
   std::vector<std::size_t> split_vertices;  // vertex count of each polytope split
 };
@@ -75,17 +80,43 @@ LineCone<K, n> start_cone(const bench::FacePoints<n>& f, Start start) {
 }
 
 // Exact's replay: the followed polytope after each step (ref[0] is the
-// start); shorter than the chain if both parts of a split were empty.
+// start); shorter than the chain if both parts of a split were empty, or if
+// a part passed `max_size` vertices, which sets `capped` (the chain is
+// then replayed only that far: the splits were drawn to keep the minimal
+// start's parts small, and from the non-minimal start they need not).
 template <std::size_t n>
-std::vector<LineCone<Exact, n>> exact_replay(const bench::FacePoints<n>& faces,
-                                             const bench::ChainSpec<n>& spec, Start start = Start::Minimal) {
+std::vector<LineCone<Exact, n>> exact_replay(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& spec,
+                                             Start start = Start::Minimal, std::size_t max_size = SIZE_MAX,
+                                             bool* capped = nullptr) {
   std::vector<LineCone<Exact, n>> ref{start_cone<Exact, n>(faces, start)};
   for (const auto& s : spec) {
     auto next = bench::follow(split(ref.back(), flat_vec<Exact, n>(s.flat, 1)), s.side);
     if (!next) break;
+    if (next->num_vertices() > max_size) {
+      if (capped != nullptr) *capped = true;
+      break;
+    }
     ref.push_back(std::move(*next));
   }
   return ref;
+}
+
+// The most vertices a floating kernel's part may have at `step` before its
+// chain counts as diverged: four times Exact's polytopes there, and at least
+// four times the chain's vertex cap.
+template <std::size_t n>
+std::size_t diverged_size(const std::vector<LineCone<Exact, n>>& ref, std::size_t step) {
+  std::size_t m = bench::max_vertices();
+  for (std::size_t i : {step - 1, step})
+    if (i < ref.size()) m = std::max(m, ref[i].num_vertices());
+  return 4 * m;
+}
+
+template <std::size_t D, class K>
+bool outgrows(const SplitResult<D, K>& r, std::size_t limit) {
+  for (const auto* part : {&r.positive, &r.negative})
+    if (*part && (*part)->num_vertices() > limit) return true;
+  return false;
 }
 
 template <class K, std::size_t n>
@@ -102,6 +133,11 @@ void replay_steps(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& 
     const auto t0 = Clock::now();
     auto parts = split(*cur, h);
     out.split_ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
+    if (!K::certified && outgrows(parts, diverged_size<n>(ref, step))) {
+      out.stopped_at = step;
+      out.mismatch_at = std::min(out.mismatch_at, step);
+      break;
+    }
     if (out.failed_at == never && !valid_parts(parts)) out.failed_at = step;
     cur = bench::follow(std::move(parts), spec[step - 1].side);
     const bool ref_has = step < ref.size();

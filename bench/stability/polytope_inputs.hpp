@@ -193,18 +193,29 @@ int pick_side(gen::Rng& rng, const SplitResult<D, K>& r) {
 }
 
 // A chain of `length` splits of `start`, each through a random interior
-// point (toward_vertex = 0) or close to a vertex; the side is random.
+// point (toward_vertex = 0) or close to a vertex; the side is random. With
+// `strict_cap` the followed part never exceeds the vertex cap: a split whose
+// both parts do is drawn again (up to 16 times), and the chain ends when
+// none keeps under it (each split of a 2-neighborly polytope can double the
+// larger part, so in n = 4, 5 a loose cap lets chains reach thousands).
 template <std::size_t n>
 ChainSpec<n> make_chain(const LineCone<Filtered, n>& start, std::size_t length, std::uint64_t seed,
-                        double toward_vertex = 0, double nudge = 0) {
+                        double toward_vertex = 0, double nudge = 0, bool strict_cap = false) {
   gen::Rng rng(seed);
   ChainSpec<n> spec;
   LineCone<Filtered, n> cur = start;
   for (std::size_t i = 0; i < length; ++i) {
-    ChainStep<n> s{flat_through<n>(rng, target_bivector<n>(rng, cur, toward_vertex), nudge), 1};
-    auto parts = split(cur, flat_vec<Filtered, n>(s.flat, 1));
-    s.side = pick_side(rng, parts);
-    auto next = follow(std::move(parts), s.side);
+    std::optional<LineCone<Filtered, n>> next;
+    ChainStep<n> s{};
+    for (int attempt = 0; attempt < (strict_cap ? 16 : 1); ++attempt) {
+      s = {flat_through<n>(rng, target_bivector<n>(rng, cur, toward_vertex), nudge), 1};
+      auto parts = split(cur, flat_vec<Filtered, n>(s.flat, 1));
+      s.side = pick_side(rng, parts);
+      next = follow(std::move(parts), s.side);
+      if (!strict_cap || !next || next->num_vertices() <= max_vertices()) break;
+      next.reset();
+    }
+    if (strict_cap && !next) break;
     spec.push_back(s);
     if (!next) break;
     cur = std::move(*next);

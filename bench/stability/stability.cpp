@@ -13,10 +13,12 @@
 // 5), NVIS_SEED (default 1).
 //
 // CSV (to the file given as the first argument, or stdout):
-//   n,kernel,log2_scale,test,cases,failures,mismatches,ns_per_op,mean_vertices
+//   n,kernel,log2_scale,test,cases,failures,mismatches,ns_per_op,mean_vertices,stopped
 // (for chains: ns_per_op is the time per split, mean_vertices the mean
-// vertex count of the polytopes split; tests chainL start from the minimal
-// polytope, nonminL from the non-minimal one, on the same L splits).
+// vertex count of the polytopes split, stopped the chains of a floating
+// kernel stopped because its polytope outgrew Exact's (chains.hpp), which
+// count as mismatches; tests chainL start from the minimal polytope, nonminL
+// from the non-minimal one, on the same L splits).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -39,7 +41,7 @@ struct Row {
   std::string kernel;
   int k;
   std::string test;
-  std::size_t cases = 0, failures = 0, mismatches = 0;
+  std::size_t cases = 0, failures = 0, mismatches = 0, stopped = 0;
   double ns_per_op = 0, mean_vertices = 0;
 };
 
@@ -47,7 +49,7 @@ std::ostream* out_csv = &std::cout;
 
 void emit(const Row& r) {
   *out_csv << r.n << "," << r.kernel << "," << r.k << "," << r.test << "," << r.cases << "," << r.failures
-           << "," << r.mismatches << "," << r.ns_per_op << "," << r.mean_vertices << "\n";
+           << "," << r.mismatches << "," << r.ns_per_op << "," << r.mean_vertices << "," << r.stopped << "\n";
   out_csv->flush();
 }
 
@@ -134,12 +136,14 @@ void predicate_rows(const Scale<n>& s) {
 template <std::size_t n>
 struct ChainCase {
   bench::FacePoints<n> faces;
-  bench::ChainSpec<n> spec;
+  bench::ChainSpec<n> spec, nonmin_spec;            // the splits, and as far as the non-minimal start runs
   std::vector<LineCone<Exact, n>> ref, nonmin_ref;  // Exact's replays from each start
 };
 
 // Two random simplices for n <= 4; the standard 4-simplices for n = 5 (two
-// random ones have about 16,000 facets, too many for a sweep).
+// random ones have about 16,000 facets, too many for a sweep). The chain
+// keeps the minimal start's parts under the vertex cap (strictly); from the
+// non-minimal start it runs while Exact's parts stay under four times it.
 template <std::size_t n>
 std::vector<ChainCase<n>> make_chains(int k, std::size_t count) {
   std::vector<ChainCase<n>> out;
@@ -147,10 +151,13 @@ std::vector<ChainCase<n>> make_chains(int k, std::size_t count) {
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint64_t seed =
         gen::env_u64("NVIS_SEED", 1) * 104729 + n * 1009 + static_cast<std::uint64_t>(k) * 31 + c;
-    ChainCase<n> cc{bench::face_pair<n>(shape, seed), {}, {}, {}};
-    cc.spec = bench::make_chain<n>(bench::minimal_cone<Filtered, n>(cc.faces), 30, seed, std::ldexp(1.0, -k));
+    ChainCase<n> cc{bench::face_pair<n>(shape, seed), {}, {}, {}, {}};
+    cc.spec = bench::make_chain<n>(bench::minimal_cone<Filtered, n>(cc.faces), 30, seed, std::ldexp(1.0, -k), 0, true);
     cc.ref = stab::exact_replay<n>(cc.faces, cc.spec);
-    cc.nonmin_ref = stab::exact_replay<n>(cc.faces, cc.spec, stab::Start::NonMinimal);
+    bool capped = false;
+    cc.nonmin_ref = stab::exact_replay<n>(cc.faces, cc.spec, stab::Start::NonMinimal, 4 * bench::max_vertices(), &capped);
+    cc.nonmin_spec = cc.spec;
+    if (capped) cc.nonmin_spec.resize(cc.nonmin_ref.size() - 1);
     out.push_back(std::move(cc));
   }
   return out;
@@ -162,7 +169,7 @@ template <class K, std::size_t n>
 void chain_rows(const std::vector<ChainCase<n>>& chains, int k, stab::Start start) {
   std::vector<stab::ChainOutcome> outs;
   for (const auto& c : chains)
-    outs.push_back(stab::replay_checked<K, n>(c.faces, c.spec,
+    outs.push_back(stab::replay_checked<K, n>(c.faces, start == stab::Start::Minimal ? c.spec : c.nonmin_spec,
                                               start == stab::Start::Minimal ? c.ref : c.nonmin_ref, start));
   const std::string name = start == stab::Start::Minimal ? "chain" : "nonmin";
   for (std::size_t len : {10u, 30u}) {
@@ -172,6 +179,7 @@ void chain_rows(const std::vector<ChainCase<n>>& chains, int k, stab::Start star
       ++r.cases;
       r.failures += o.failed_at <= len;
       r.mismatches += o.mismatch_at <= len;
+      r.stopped += o.stopped_at <= len;
       for (std::size_t i = 0; i < o.split_ns.size() && i < len; ++i)
         ns += o.split_ns[i], vertices += static_cast<double>(o.split_vertices[i]), ++splits;
     }
@@ -226,7 +234,7 @@ int main(int argc, char** argv) {
     file.open(argv[1]);
     out_csv = &file;
   }
-  *out_csv << "n,kernel,log2_scale,test,cases,failures,mismatches,ns_per_op,mean_vertices\n";
+  *out_csv << "n,kernel,log2_scale,test,cases,failures,mismatches,ns_per_op,mean_vertices,stopped\n";
   dimension<2>();
   dimension<3>();
   dimension<4>();
