@@ -101,14 +101,14 @@ struct Echelon {
 template <std::size_t D>
 std::optional<std::array<Interval, D>> null_vector(const Support<D>& s) {
   static_assert(D >= 2);
-  const SupportTable<D>& t = *s.table;
   RoundingGuard guard;
   detail::Echelon<D> e;
-  for (std::uint32_t i = t.start[s.row]; i < t.start[s.row + 1] && e.rank + 1 < D; ++i) e.add(t.planes[t.on[i]]);
+  for (std::uint32_t i = 0; i < s.count() && e.rank + 1 < D; ++i) e.add(s.plane(i));
   if (e.rank + 1 < D) return std::nullopt;
   std::array<Interval, D> x = e.null_vector();
+  const auto& w = s.table->planes[s.witness()];
   Interval g = 0;
-  for (std::size_t c = 0; c < D; ++c) g += t.planes[t.witness[s.row]][c] * x[c];
+  for (std::size_t c = 0; c < D; ++c) g += w[c] * x[c];
   if (!(g.inf() > 0) && !(g.sup() < 0)) return std::nullopt;
   if (g.sup() < 0)
     for (auto& v : x) v = -v;

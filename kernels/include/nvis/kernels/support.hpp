@@ -7,8 +7,8 @@
 // docs/kernels.md); the other kernels ignore it.
 //
 // The split builds one table per cut, shared by its new vertices: the
-// enclosures of the cut cone's facets and of h, and per new vertex (a row)
-// the indices of the planes it lies on, h first.
+// enclosures of the cut cone's facets and of h, and per new vertex a row of
+// indices into them.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -23,17 +23,21 @@ template <std::size_t D>
 struct SupportTable {
   // Enclosures of positive multiples of the hyperplanes.
   std::vector<std::array<Interval, D>> planes;
-  // Row r lies on planes on[start[r]] .. on[start[r + 1] - 1] and strictly
-  // on the positive side of planes[witness[r]].
-  std::vector<std::uint32_t> on, start, witness;
+  // The row of a ray, from its offset: a plane it lies strictly on the
+  // positive side of (its witness), the count k of planes it lies on, then
+  // their k indices. One array for all rows: one allocation per split.
+  std::vector<std::uint32_t> rows;
 };
 
 template <std::size_t D>
 struct Support {
   std::shared_ptr<const SupportTable<D>> table;
-  std::uint32_t row = 0;
+  std::uint32_t offset = 0;
 
   explicit operator bool() const { return table != nullptr; }
+  std::uint32_t witness() const { return table->rows[offset]; }
+  std::uint32_t count() const { return table->rows[offset + 1]; }
+  const std::array<Interval, D>& plane(std::uint32_t i) const { return table->planes[table->rows[offset + 2 + i]]; }
 };
 
 // Does kernel K use supports? (K::uses_support; false when absent.)

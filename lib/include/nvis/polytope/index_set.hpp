@@ -1,12 +1,16 @@
 #pragma once
 // A set of small indices (vertices or facets of a polytope) as a bit set:
 // the incidence and adjacency tests of the split and of the double
-// description are intersections and inclusions of such sets.
+// description are intersections and inclusions of such sets. Up to 128
+// elements live in the object: a split builds one set per vertex of each
+// part, and their allocations were a fifth of a small split's time.
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <vector>
+
+#include <boost/container/small_vector.hpp>
 
 #include "nvis/polytope/bit_rows.hpp"
 
@@ -73,8 +77,16 @@ class IndexSet {
   void grow(std::size_t i) {
     if (i / 64 >= w_.size()) w_.resize(i / 64 + 1, 0);
   }
-  std::vector<std::uint64_t> w_;
+  boost::container::small_vector<std::uint64_t, 2> w_;
 };
+
+// Calls f(i) for every i in both a and b, in increasing order.
+template <class F>
+void for_each_in_both(const IndexSet& a, const IndexSet& b, F&& f) {
+  const std::size_t n = std::min(a.words(), b.words());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint64_t x = a.word(i) & b.word(i); x; x &= x - 1) f(i * 64 + countr_zero64(x));
+}
 
 struct IndexSetHash {
   std::size_t operator()(const IndexSet& s) const { return s.hash(); }

@@ -5,6 +5,9 @@
 // the facets common to the edge's ends plus h, and connect the vertices lying
 // on h by the combinatorial adjacency test. The work grows with the vertices
 // and edges stored, never with the full face lattice.
+//
+// Every buffer is sized before it is filled: at n = 2 a split moves a few
+// vertices, and allocations were half of its time.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -13,6 +16,7 @@
 
 #include "nvis/kernels/sign.hpp"
 #include "nvis/kernels/support.hpp"
+#include "nvis/polytope/adjacency.hpp"
 #include "nvis/polytope/cone.hpp"
 
 namespace nvis {
@@ -24,114 +28,162 @@ struct SplitResult {
 
 namespace detail {
 
+// The facets of P a vertex of a part lies on: those of an old vertex
+// (a == b), or those common to the ends of the edge a cut vertex cuts.
+struct Origin {
+  const IndexSet* a;
+  const IndexSet* b;
+};
+
 // One part of the split: the closed side where sign(h . v) is `side` or 0.
 template <std::size_t D, class K>
 struct SplitPart {
   using Vec = typename K::template Vec<D>;
   const Cone<D, K>& cone;
   const std::vector<Sign>& sign;
-  const std::vector<Vec>& cut_vertex;   // one per cut edge
-  const std::vector<IndexSet>& cut_on;  // facets of P the cut vertex lies on
-  const std::vector<Edge>& cut_edge;    // the edge it cuts
+  const std::vector<Vec>& cut_vertex;  // one per cut edge
+  const std::vector<Edge>& cut_edge;   // the edge it cuts: positive end, negative end
   Sign side;
 
+  bool in_part(std::size_t v) const { return sign[v] == side || sign[v] == Sign::Zero; }
+
   std::optional<Cone<D, K>> build(const Vec& h) const {
-    std::vector<std::uint32_t> vmap(cone.num_vertices(), UINT32_MAX);
-    std::vector<Vec> vertices;
-    std::vector<const IndexSet*> old_on;  // not copied: the part's own sets are built in assemble
-    bool strict = false;
-    for (std::size_t v = 0; v < cone.num_vertices(); ++v) {
-      if (sign[v] != side && sign[v] != Sign::Zero) continue;
-      strict = strict || sign[v] == side;
-      vmap[v] = static_cast<std::uint32_t>(vertices.size());
-      vertices.push_back(cone.vertex(v));
-      old_on.push_back(&cone.facets_of(v));
+    const std::size_t n = cone.num_vertices(), cuts = cut_vertex.size();
+    std::size_t kept = 0, zeros = 0;
+    for (std::size_t v = 0; v < n; ++v) {
+      kept += in_part(v) ? 1 : 0;
+      zeros += sign[v] == Sign::Zero ? 1 : 0;
     }
-    if (!strict) return std::nullopt;  // empty or lower-dimensional
+    if (kept == zeros) return std::nullopt;  // empty or lower-dimensional
+    std::vector<std::uint32_t> vmap(n, UINT32_MAX);
+    std::vector<Vec> vertices;
+    std::vector<Origin> origin;
     std::vector<std::uint32_t> on_h;
-    for (std::size_t v = 0; v < cone.num_vertices(); ++v)
-      if (vmap[v] != UINT32_MAX && sign[v] == Sign::Zero) on_h.push_back(vmap[v]);
+    vertices.reserve(kept + cuts);
+    origin.reserve(kept + cuts);
+    on_h.reserve(zeros + cuts);
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!in_part(v)) continue;
+      vmap[v] = static_cast<std::uint32_t>(vertices.size());
+      if (sign[v] == Sign::Zero) on_h.push_back(vmap[v]);
+      vertices.push_back(cone.vertex(v));
+      origin.push_back({&cone.facets_of(v), &cone.facets_of(v)});
+    }
     std::vector<Edge> edges;
+    edges.reserve(cone.edges().size() + cuts);
     for (const Edge& e : cone.edges()) {
       const std::uint32_t a = vmap[e[0]], b = vmap[e[1]];
       if (a != UINT32_MAX && b != UINT32_MAX && (sign[e[0]] == side || sign[e[1]] == side))
         edges.push_back({a, b});
     }
-    for (std::size_t c = 0; c < cut_vertex.size(); ++c) {
-      const std::uint32_t id = static_cast<std::uint32_t>(vertices.size());
+    for (std::size_t c = 0; c < cuts; ++c) {
+      const auto id = static_cast<std::uint32_t>(vertices.size());
+      const Edge& e = cut_edge[c];
       vertices.push_back(cut_vertex[c]);
-      old_on.push_back(&cut_on[c]);
+      origin.push_back({&cone.facets_of(e[0]), &cone.facets_of(e[1])});
       on_h.push_back(id);
-      const std::uint32_t kept = sign[cut_edge[c][0]] == side ? cut_edge[c][0] : cut_edge[c][1];
-      edges.push_back({vmap[kept], id});
+      edges.push_back({vmap[sign[e[0]] == side ? e[0] : e[1]], id});
     }
-    return assemble(h, std::move(vertices), old_on, on_h, std::move(edges));
+    return assemble(h, std::move(vertices), origin, on_h, std::move(edges));
   }
 
-  // Facets of the part: the old facets that keep a vertex strictly on this
-  // side (the others meet the part only inside h), then h itself, oriented
-  // inward.
-  std::optional<Cone<D, K>> assemble(const Vec& h, std::vector<Vec> vertices,
-                                     const std::vector<const IndexSet*>& old_on,
-                                     const std::vector<std::uint32_t>& on_h, std::vector<Edge> edges) const {
-    const std::size_t nv = vertices.size();
-    std::vector<bool> strictly(nv, true);
-    for (std::uint32_t v : on_h) strictly[v] = false;
-    std::vector<bool> keep(cone.num_facets(), false);
-    for (std::size_t v = 0; v < nv; ++v)
-      if (strictly[v]) old_on[v]->for_each([&](std::size_t f) { keep[f] = true; });
+  // The old facets that keep a vertex strictly on this side (the others
+  // meet the part only inside h), numbered in order; UINT32_MAX for the rest.
+  std::vector<std::uint32_t> kept_facets(std::size_t& count) const {
     std::vector<std::uint32_t> fmap(cone.num_facets(), UINT32_MAX);
+    for (std::size_t v = 0; v < cone.num_vertices(); ++v)
+      if (sign[v] == side) cone.facets_of(v).for_each([&](std::size_t f) { fmap[f] = 0; });
+    count = 0;
+    for (auto& f : fmap)
+      if (f != UINT32_MAX) f = static_cast<std::uint32_t>(count++);
+    return fmap;
+  }
+
+  // Facets of the part: the kept old facets, then h itself, oriented inward.
+  std::optional<Cone<D, K>> assemble(const Vec& h, std::vector<Vec> vertices, const std::vector<Origin>& origin,
+                                     const std::vector<std::uint32_t>& on_h, std::vector<Edge> edges) const {
+    std::size_t hf = 0;
+    const std::vector<std::uint32_t> fmap = kept_facets(hf);
     std::vector<Vec> facets;
+    facets.reserve(hf + 1);
     for (std::size_t f = 0; f < cone.num_facets(); ++f)
-      if (keep[f]) {
-        fmap[f] = static_cast<std::uint32_t>(facets.size());
-        facets.push_back(cone.facet(f));
-      }
-    const std::size_t hf = facets.size();
+      if (fmap[f] != UINT32_MAX) facets.push_back(cone.facet(f));
     facets.push_back(side == Sign::Positive ? h : K::negate(h));
-    std::vector<IndexSet> on(nv, IndexSet(facets.size()));
-    for (std::size_t v = 0; v < nv; ++v)
-      old_on[v]->for_each([&](std::size_t f) {
+    std::vector<IndexSet> on(vertices.size(), IndexSet(facets.size()));
+    for (std::size_t v = 0; v < vertices.size(); ++v)
+      for_each_in_both(*origin[v].a, *origin[v].b, [&](std::size_t f) {
         if (fmap[f] != UINT32_MAX) on[v].insert(fmap[f]);
       });
     for (std::uint32_t v : on_h) on[v].insert(hf);
-    const auto in_h = combinatorial_edges(on, on_h, D >= 2 ? D - 2 : 0);
-    edges.insert(edges.end(), in_h.begin(), in_h.end());
+    edges_in_h(on, on_h, facets.size(), edges);
     return Cone<D, K>(std::move(vertices), std::move(facets), std::move(on), std::move(edges));
+  }
+
+  // The edges among the vertices on h: the combinatorial adjacency test.
+  static void edges_in_h(const std::vector<IndexSet>& on, const std::vector<std::uint32_t>& on_h,
+                         std::size_t num_facets, std::vector<Edge>& edges) {
+    if (on_h.size() < 2) return;
+    AdjacencyTest test(on, on_h, num_facets, D >= 2 ? D - 2 : 0);
+    for (std::size_t a = 0; a < on_h.size(); ++a)
+      for (std::size_t b = a + 1; b < on_h.size(); ++b)
+        if (test.adjacent(a, b)) edges.push_back({on_h[a], on_h[b]});
   }
 };
 
 // The supports of the cut vertices (support.hpp): each lies on h and on the
 // facets common to its edge's ends, and strictly inside every other facet
 // of the cone (a facet holding a positive combination of two points of the
-// cone holds both); the first of those is its witness.
+// cone holds both); the first of those is its witness. Returns the table
+// and each cut vertex's offset in it.
 template <std::size_t D, class K>
 std::shared_ptr<const SupportTable<D>> support_table(const Cone<D, K>& cone, const typename K::template Vec<D>& h,
-                                                     const std::vector<IndexSet>& cut_on) {
+                                                     const std::vector<Edge>& cut_edge,
+                                                     std::vector<std::uint32_t>& offset) {
   auto t = std::make_shared<SupportTable<D>>();
   t->planes.reserve(cone.num_facets() + 1);
   for (const auto& f : cone.facets()) t->planes.push_back(K::template enclosure<D>(f));
   const auto hi = static_cast<std::uint32_t>(cone.num_facets());
   t->planes.push_back(K::template enclosure<D>(h));
-  t->start.reserve(cut_on.size() + 1);
-  t->witness.reserve(cut_on.size());
-  for (const IndexSet& on : cut_on) {
-    t->start.push_back(static_cast<std::uint32_t>(t->on.size()));
-    t->on.push_back(hi);  // h first: the common facets alone have rank D - 2
-    on.for_each([&](std::size_t f) { t->on.push_back(static_cast<std::uint32_t>(f)); });
+  t->rows.reserve(cut_edge.size() * (D + 2));
+  offset.resize(cut_edge.size());
+  for (std::size_t c = 0; c < cut_edge.size(); ++c) {
+    const IndexSet &a = cone.facets_of(cut_edge[c][0]), &b = cone.facets_of(cut_edge[c][1]);
+    offset[c] = static_cast<std::uint32_t>(t->rows.size());
     std::uint32_t w = 0;
-    while (w < hi && on.contains(w)) ++w;  // w < hi for every valid cone
-    t->witness.push_back(w);
+    while (w < hi && a.contains(w) && b.contains(w)) ++w;  // w < hi for every valid cone
+    t->rows.push_back(w);
+    const std::size_t count_at = t->rows.size();
+    t->rows.push_back(0);
+    t->rows.push_back(hi);  // h first: the common facets alone have rank D - 2
+    for_each_in_both(a, b, [&](std::size_t f) { t->rows.push_back(static_cast<std::uint32_t>(f)); });
+    t->rows[count_at] = static_cast<std::uint32_t>(t->rows.size() - count_at - 1);
   }
-  t->start.push_back(static_cast<std::uint32_t>(t->on.size()));
   return t;
+}
+
+// The new vertex of every cut edge, told its support when the kernel uses
+// one.
+template <std::size_t D, class K>
+std::vector<typename K::template Vec<D>> cut_vertices(const Cone<D, K>& cone, const typename K::template Vec<D>& h,
+                                                      const std::vector<Edge>& cut_edge) {
+  std::vector<typename K::template Vec<D>> out;
+  out.reserve(cut_edge.size());
+  if constexpr (uses_support<K>) {
+    std::vector<std::uint32_t> offset;
+    const auto table = support_table<D, K>(cone, h, cut_edge, offset);
+    for (std::size_t c = 0; c < cut_edge.size(); ++c)
+      out.push_back(K::template combine<D>(h, cone.vertex(cut_edge[c][0]), cone.vertex(cut_edge[c][1]),
+                                           Support<D>{table, offset[c]}));
+  } else {
+    for (const Edge& e : cut_edge) out.push_back(K::combine(h, cone.vertex(e[0]), cone.vertex(e[1])));
+  }
+  return out;
 }
 
 }  // namespace detail
 
 template <std::size_t D, class K>
 SplitResult<D, K> split(const Cone<D, K>& cone, const typename K::template Vec<D>& h) {
-  using Vec = typename K::template Vec<D>;
   std::vector<Sign> sign(cone.num_vertices());
   K::template sign_dots<D>(h, cone.vertices(), sign);
   bool pos = false, neg = false;
@@ -147,28 +199,20 @@ SplitResult<D, K> split(const Cone<D, K>& cone, const typename K::template Vec<D
     if (!pos && !neg) whole = {};
     return whole;
   }
-  std::vector<Vec> cut_vertex;
-  std::vector<IndexSet> cut_on;
+  std::size_t cuts = 0;
+  for (const Edge& e : cone.edges())
+    cuts += sign[e[0]] != Sign::Zero && sign[e[1]] != Sign::Zero && sign[e[0]] != sign[e[1]] ? 1 : 0;
   std::vector<Edge> cut_edge;
+  cut_edge.reserve(cuts);
   for (const Edge& e : cone.edges()) {
     const Sign a = sign[e[0]], b = sign[e[1]];
     if (a == Sign::Zero || b == Sign::Zero || a == b) continue;
-    cut_on.push_back(cone.facets_of(e[0]) & cone.facets_of(e[1]));
     cut_edge.push_back(a == Sign::Positive ? e : Edge{e[1], e[0]});
   }
-  std::shared_ptr<const SupportTable<D>> table;
-  if constexpr (uses_support<K>) table = detail::support_table<D, K>(cone, h, cut_on);
-  cut_vertex.reserve(cut_edge.size());
-  for (std::size_t c = 0; c < cut_edge.size(); ++c) {
-    const Vec &p = cone.vertex(cut_edge[c][0]), &q = cone.vertex(cut_edge[c][1]);
-    if constexpr (uses_support<K>)
-      cut_vertex.push_back(K::template combine<D>(h, p, q, Support<D>{table, static_cast<std::uint32_t>(c)}));
-    else
-      cut_vertex.push_back(K::combine(h, p, q));
-  }
+  const auto cut_vertex = detail::cut_vertices<D, K>(cone, h, cut_edge);
   SplitResult<D, K> out;
-  out.positive = detail::SplitPart<D, K>{cone, sign, cut_vertex, cut_on, cut_edge, Sign::Positive}.build(h);
-  out.negative = detail::SplitPart<D, K>{cone, sign, cut_vertex, cut_on, cut_edge, Sign::Negative}.build(h);
+  out.positive = detail::SplitPart<D, K>{cone, sign, cut_vertex, cut_edge, Sign::Positive}.build(h);
+  out.negative = detail::SplitPart<D, K>{cone, sign, cut_vertex, cut_edge, Sign::Negative}.build(h);
   return out;
 }
 
