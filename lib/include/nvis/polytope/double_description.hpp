@@ -82,6 +82,7 @@ class DoubleDescription {
     const std::size_t min_common = pointed_dim >= 2 ? pointed_dim - 2 : 0;
     std::size_t width = 0;
     for (const auto& t : tight_) width = std::max(width, t.words() * 64);
+    check_floating_work(static_cast<double>(pos.size()) * static_cast<double>(neg.size()));
     AdjacencyTest test(tight_, all, width, min_common);
     std::vector<Vec> rays;
     std::vector<IndexSet> tight;
@@ -126,6 +127,19 @@ class DoubleDescription {
     check_floating_cap(rays_.size());
   }
 
+  // The pairs a floating kernel's steps may test in all, checked before each
+  // step: near the ray cap one step alone tests hundreds of millions.
+  void check_floating_work(double step_pairs) {
+    if constexpr (!K::certified) {
+      pairs_ += step_pairs;
+      if (pairs_ > kFloatingPairLimit)
+        throw Error("cone.floating_limit", "the double description of a floating-point kernel passed " +
+                                               std::to_string(static_cast<long long>(kFloatingPairLimit)) +
+                                               " adjacency tests, its cap; a certified kernel (filtered) gives the "
+                                               "exact cone");
+    }
+  }
+
   // Checked inside a step too, so that one step cannot build a huge set.
   static void check_floating_cap(std::size_t rays) {
     if constexpr (!K::certified)
@@ -140,6 +154,8 @@ class DoubleDescription {
   // bench/stability/polytope_inputs.hpp), so that the cap stops a floating
   // kernel only where rounding has inflated the cone.
   static constexpr std::size_t kFloatingRayLimit = std::size_t(1) << 16;
+  // Likewise over twice the most pairs those 40 pairs' hulls tested (1.15e8).
+  static constexpr double kFloatingPairLimit = 268435456.0;  // 2^28
 
   // The largest number of facets of a d-polytope with m vertices.
   static double upper_bound(std::size_t m, std::size_t d) {
@@ -159,6 +175,7 @@ class DoubleDescription {
   std::vector<IndexSet> tight_;
   IndexSet processed_;
   std::size_t count_ = 0;
+  double pairs_ = 0;
 };
 
 }  // namespace nvis
