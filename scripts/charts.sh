@@ -4,10 +4,10 @@
 #   docs/stability-failures.svg  failure rate against degeneracy scale
 #   docs/stability-speed.svg     time per operation against failure rate
 # With --run it first rebuilds and reruns the programs that write the CSVs,
-# under nice, with sizes capped so that the whole regeneration takes about
-# 10 minutes on a loaded 2-core machine (the NVIS_* variables those programs
-# read override the caps). NVIS_BUILD is the build directory, configured
-# with -DNVIS_BUILD_BENCH=ON (default build/bench).
+# under nice, with sizes capped so that the whole regeneration takes a few
+# minutes on the 2-core machine (measured in docs/benchmarks.md; the NVIS_*
+# variables those programs read override the caps). NVIS_BUILD is the build
+# directory, configured with -DNVIS_BUILD_BENCH=ON (default build/bench).
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${NVIS_BUILD:-$root/build/bench}
@@ -17,10 +17,12 @@ trap 'rm -rf "$tmp"' EXIT
 
 if [ "${1:-}" = "--run" ]; then
   nice cmake --build "$build" --target nvis-stability nvis-bit-growth -j"${JOBS:-2}"
-  NVIS_BIT_CHAINS=${NVIS_BIT_CHAINS:-3} NVIS_MAX_VERTICES=${NVIS_MAX_VERTICES:-300} \
+  # n = 5 chains need a cap of 1000 vertices to run long: a split near a
+  # vertex of a 14-polytope already gives parts of hundreds.
+  NVIS_BIT_CHAINS=${NVIS_BIT_CHAINS:-3} NVIS_MAX_VERTICES=${NVIS_BIT_MAX_VERTICES:-1000} \
     nice "$build/bench/stability/nvis-bit-growth" "$docs/bit-growth.csv"
-  NVIS_STAB_SCALES=${NVIS_STAB_SCALES:-1,8,16,24,32,40,44,48,52,56,60} NVIS_STAB_CASES=${NVIS_STAB_CASES:-100} \
-    NVIS_STAB_CHAINS=${NVIS_STAB_CHAINS:-2} NVIS_MAX_VERTICES=${NVIS_MAX_VERTICES:-150} \
+  NVIS_STAB_SCALES=${NVIS_STAB_SCALES:-1,8,16,24,32,40,44,48,52,56,60} NVIS_STAB_CASES=${NVIS_STAB_CASES:-200} \
+    NVIS_STAB_CHAINS=${NVIS_STAB_CHAINS:-4} NVIS_MAX_VERTICES=${NVIS_MAX_VERTICES:-150} \
     nice "$build/bench/stability/nvis-stability" "$docs/stability.csv"
 fi
 
