@@ -60,10 +60,79 @@ class AdjacencyTest {
     return true;
   }
 
+  // f(a, b) for every adjacent pair a < b, in the order of the pair loop
+  // over adjacent(a, b). Most pairs fail the count of common constraints
+  // (99 % on the n = 4 split chains); instead of a popcount per pair, each
+  // ray a adds the rows of its constraints into bit-sliced counters, 64 rays
+  // per word, so only the rays b that reach min_common are tested.
+  template <class F>
+  void for_each_adjacent(F&& f) {
+    const std::size_t m = constraints_of_.rows(), w = rays_on_.words();
+    plane_.resize((planes + 1) * w);
+    for (std::size_t a = 0; a < m; ++a) {
+      count_common(a, a / 64);
+      for (std::size_t i = a / 64; i < w; ++i) {
+        std::uint64_t x = reaches(i);
+        if (i == a / 64) x &= a % 64 == 63 ? 0 : ~std::uint64_t{0} << (a % 64 + 1);
+        for (; x; x &= x - 1) {
+          const std::size_t b = i * 64 + countr_zero64(x);
+          if (b < m && adjacent(a, b)) f(a, b);
+        }
+      }
+    }
+  }
+
  private:
+  // The counters of for_each_adjacent: per word i of rays, the number of
+  // a's constraints each ray is on, as bit planes (bit k of plane_[j w + i]
+  // is bit j of ray 64 i + k's count), then the rays whose count passed what
+  // the planes hold (plane_[planes w + i]). Separate planes keep the adds
+  // free of branches and vectorizable.
+  static constexpr std::size_t planes = 4;
+
+  void count_common(std::size_t a, std::size_t first) {
+    const std::size_t w = rays_on_.words();
+    std::uint64_t* p = plane_.data();
+    for (std::size_t j = 0; j <= planes; ++j)
+      for (std::size_t i = first; i < w; ++i) p[j * w + i] = 0;
+    const std::uint64_t* ca = constraints_of_.row(a);
+    for (std::size_t c = 0; c < constraints_of_.words(); ++c)
+      for (std::uint64_t x = ca[c]; x; x &= x - 1) {
+        const std::uint64_t* row = rays_on_.row(c * 64 + countr_zero64(x));
+        for (std::size_t i = first; i < w; ++i) {
+          std::uint64_t carry = row[i];
+          for (std::size_t j = 0; j < planes; ++j) {
+            const std::uint64_t b = p[j * w + i];
+            p[j * w + i] = b ^ carry;
+            carry &= b;
+          }
+          p[planes * w + i] |= carry;
+        }
+      }
+  }
+
+  // The rays of word i whose count is at least min_common.
+  std::uint64_t reaches(std::size_t i) const {
+    const std::size_t w = rays_on_.words();
+    const std::uint64_t saturated = plane_[planes * w + i];
+    if (min_common_ >= (std::size_t{1} << planes)) return saturated;
+    std::uint64_t ge = 0, eq = ~std::uint64_t{0};
+    for (std::size_t j = planes; j-- > 0;) {
+      const std::uint64_t b = plane_[j * w + i];
+      if ((min_common_ >> j) & 1) {
+        eq &= b;
+      } else {
+        ge |= eq & b;
+        eq &= ~b;
+      }
+    }
+    return saturated | ge | eq;
+  }
+
   BitRows constraints_of_, rays_on_;
   std::size_t min_common_;
   std::vector<std::size_t> common_;
+  std::vector<std::uint64_t> plane_;
 };
 
 }  // namespace nvis

@@ -124,9 +124,7 @@ struct SplitPart {
                          std::size_t num_facets, std::vector<Edge>& edges) {
     if (on_h.size() < 2) return;
     AdjacencyTest test(on, on_h, num_facets, D >= 2 ? D - 2 : 0);
-    for (std::size_t a = 0; a < on_h.size(); ++a)
-      for (std::size_t b = a + 1; b < on_h.size(); ++b)
-        if (test.adjacent(a, b)) edges.push_back({on_h[a], on_h[b]});
+    test.for_each_adjacent([&](std::size_t a, std::size_t b) { edges.push_back({on_h[a], on_h[b]}); });
   }
 };
 
