@@ -5,7 +5,6 @@
 // and every min_common the line spaces use (0 in early double-description
 // steps, D - 2 up to 13) and beyond.
 #include <catch2/catch.hpp>
-
 #include <random>
 #include <utility>
 #include <vector>

@@ -3,7 +3,6 @@
 // of the vertex's exact value, and be refused when the hyperplanes do not
 // determine the ray or the witness cannot orient it.
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "nvis/kernels/kernels.hpp"
@@ -67,8 +66,8 @@ FilteredVec<D> through_centre(std::mt19937& rng, const Cone<D, Filtered>& c) {
 
 TEST_CASE("null_vector: the meet of D - 1 hyperplanes, oriented by the witness") {
   using I = Interval;
-  const std::vector<std::array<I, 3>> planes{{I(1), I(0), I(0)}, {I(0), I(1), I(0)}, {I(0), I(0), I(1)},
-                                             {I(0), I(0), I(-1)}};
+  const std::vector<std::array<I, 3>> planes{
+      {I(1), I(0), I(0)}, {I(0), I(1), I(0)}, {I(0), I(0), I(1)}, {I(0), I(0), I(-1)}};
   const auto up = null_vector<3>(support_of<3>(planes, 2, {0, 1}));
   REQUIRE(up);
   CHECK((*up)[2].inf() > 0);

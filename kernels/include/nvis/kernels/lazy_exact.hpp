@@ -30,7 +30,8 @@ class LazyExact {
   using Parent = std::shared_ptr<const LazyExact>;
 
   explicit LazyExact(std::function<ExactVector<D>()> recipe) : recipe_(std::move(recipe)) {}
-  explicit LazyExact(ExactVector<D> value) : value_(std::move(value)), tight_(enclosure<D>(value_)), ready_(true) {}
+  explicit LazyExact(ExactVector<D> value)
+      : value_(std::move(value)), tight_(enclosure<D>(value_)), ready_(true) {}
   // combine(h, r1, r2) = (h.r1) r2 - (h.r2) r1, on the ray described by `support` (may be empty).
   LazyExact(Parent h, Parent r1, Parent r2, Support<D> support)
       : parents_{std::move(h), std::move(r1), std::move(r2)}, support_(std::move(support)) {}
@@ -68,7 +69,8 @@ class LazyExact {
   enum class State { Untried, Sharp, Failed };
 
   void evaluate() const {
-    value_ = recipe_ ? recipe_() : exact_combine<D>(parents_[0]->get(), parents_[1]->get(), parents_[2]->get());
+    value_ =
+        recipe_ ? recipe_() : exact_combine<D>(parents_[0]->get(), parents_[1]->get(), parents_[2]->get());
     tight_ = enclosure<D>(value_);
     recipe_ = nullptr;
     for (auto& p : parents_) p.reset();

@@ -37,11 +37,15 @@ struct Support {
   explicit operator bool() const { return table != nullptr; }
   std::uint32_t witness() const { return table->rows[offset]; }
   std::uint32_t count() const { return table->rows[offset + 1]; }
-  const std::array<Interval, D>& plane(std::uint32_t i) const { return table->planes[table->rows[offset + 2 + i]]; }
+  const std::array<Interval, D>& plane(std::uint32_t i) const {
+    return table->planes[table->rows[offset + 2 + i]];
+  }
 };
 
 // Does kernel K use supports? (K::uses_support; false when absent.)
 template <class K>
-constexpr bool uses_support = requires { requires K::uses_support; };
+constexpr bool uses_support = requires {
+  requires K::uses_support;
+};
 
 }  // namespace nvis

@@ -6,11 +6,10 @@
 // part, and their allocations were a fifth of a small split's time.
 #include <algorithm>
 #include <bit>
+#include <boost/container/small_vector.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-
-#include <boost/container/small_vector.hpp>
 
 #include "nvis/polytope/bit_rows.hpp"
 

@@ -100,7 +100,8 @@ struct SplitPart {
   }
 
   // Facets of the part: the kept old facets, then h itself, oriented inward.
-  std::optional<Cone<D, K>> assemble(const Vec& h, std::vector<Vec> vertices, const std::vector<Origin>& origin,
+  std::optional<Cone<D, K>> assemble(const Vec& h, std::vector<Vec> vertices,
+                                     const std::vector<Origin>& origin,
                                      const std::vector<std::uint32_t>& on_h, std::vector<Edge> edges) const {
     std::size_t hf = 0;
     const std::vector<std::uint32_t> fmap = kept_facets(hf);
@@ -134,7 +135,8 @@ struct SplitPart {
 // cone holds both); the first of those is its witness. Returns the table
 // and each cut vertex's offset in it.
 template <std::size_t D, class K>
-std::shared_ptr<const SupportTable<D>> support_table(const Cone<D, K>& cone, const typename K::template Vec<D>& h,
+std::shared_ptr<const SupportTable<D>> support_table(const Cone<D, K>& cone,
+                                                     const typename K::template Vec<D>& h,
                                                      const std::vector<Edge>& cut_edge,
                                                      std::vector<std::uint32_t>& offset) {
   auto t = std::make_shared<SupportTable<D>>();
@@ -162,7 +164,8 @@ std::shared_ptr<const SupportTable<D>> support_table(const Cone<D, K>& cone, con
 // The new vertex of every cut edge, told its support when the kernel uses
 // one.
 template <std::size_t D, class K>
-std::vector<typename K::template Vec<D>> cut_vertices(const Cone<D, K>& cone, const typename K::template Vec<D>& h,
+std::vector<typename K::template Vec<D>> cut_vertices(const Cone<D, K>& cone,
+                                                      const typename K::template Vec<D>& h,
                                                       const std::vector<Edge>& cut_edge) {
   std::vector<typename K::template Vec<D>> out;
   out.reserve(cut_edge.size());
