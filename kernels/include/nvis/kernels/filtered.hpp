@@ -257,7 +257,9 @@ struct Filtered {
 
   template <std::size_t D>
   static Sign sign_dot_unsure(const Vec<D>& a, const Vec<D>& b) {
-    if (a.sharpen() | b.sharpen()) {
+    // Both are sharpened (no short-circuit): either may be the loose one.
+    const bool sharper_a = a.sharpen(), sharper_b = b.sharpen();
+    if (sharper_a || sharper_b) {
       RoundingGuard guard;
       if (const auto s = interval_dot<D>(a, b)) return *s;
     }
