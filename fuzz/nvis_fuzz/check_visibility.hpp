@@ -6,7 +6,9 @@
 // exactly by an independent judge of the segment between the line's points
 // on H_A and H_B; the answer must not depend on the build options (culling,
 // skipping uncut cells, pruning). Double is counted where it differs or
-// gives a witness the judge rejects.
+// gives a witness the judge rejects. The lazy pre-pass of the `visible`
+// query (sampled.hpp) must prove the same witnesses in Filtered and Exact,
+// judged right, and never contradict the tree.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -168,6 +170,45 @@ void check_double_visibility(Report& rep, const SceneInput<n>& in, BuildOptions 
   if (!witnesses_hold(d, e)) rep.double_disagrees(check + "/witness");
 }
 
+template <class K, std::size_t n>
+SampledWitnesses<n> sampled_of(const SceneInput<n>& in) {
+  const auto s = visibility_input<K, n>(in.a.pts, in.b.pts, occluder_points<n>(in));
+  BuildStats stats;
+  std::vector<std::vector<AdmittedBlocker<K, n>>> blockers;
+  for (std::size_t p = 0; p < s.shaft.pieces.size(); ++p)
+    blockers.push_back(admitted_blockers<K, n>(s, p, stats));
+  return sampled_witnesses<K, n>(s, blockers);
+}
+
+template <std::size_t n>
+bool same_segment(const std::optional<Segment<n>>& x, const std::optional<Segment<n>>& y) {
+  return x.has_value() == y.has_value() && (!x || (x->a == y->a && x->b == y->b));
+}
+
+// The lazy pre-pass of `visible` (sampled.hpp): Filtered proves Exact's
+// witnesses, each passes the judge, and what they prove agrees with the
+// tree's answer where the tree decides.
+template <std::size_t n>
+void check_sampled(Report& rep, const SceneInput<n>& in, const VisOutcome<Exact, n>& e,
+                   const std::string& desc) {
+  if (!e.s) return;
+  const std::string check = named<n>("visibility/sampled");
+  rep.ran(check);
+  const auto se = sampled_of<Exact, n>(in), sf = sampled_of<Filtered, n>(in);
+  if (!same_segment<n>(se.visible, sf.visible) || !same_segment<n>(se.occluded, sf.occluded))
+    rep.fail(check, "Filtered and Exact pre-passes differ on " + desc);
+  const auto& s = *e.s;
+  if (se.visible && judge_witness<n>(*se.visible, s.shaft.A, s.shaft.B, s.occluders) != 0)
+    rep.fail(check, "a pre-pass visible witness is wrong on " + desc);
+  if (se.occluded && judge_witness<n>(*se.occluded, s.shaft.A, s.shaft.B, s.occluders) != 1)
+    rep.fail(check, "a pre-pass occluded witness is wrong on " + desc);
+  if (!e.answer) return;  // the tree could not decide: nothing to compare with
+  if (se.partial()) rep.ran(check + "/partial");
+  const Visibility v = e.answer->visibility;
+  if ((se.visible && v == Visibility::None) || (se.occluded && v == Visibility::Full))
+    rep.fail(check, "the pre-pass contradicts the tree's " + std::string(to_string(v)) + " on " + desc);
+}
+
 template <std::size_t n>
 void check_visibility(Source& src, Report& rep, const Pool<n>& pool) {
   const SceneInput<n> in = random_scene<n>(src, pool);
@@ -186,6 +227,7 @@ void check_visibility(Source& src, Report& rep, const Pool<n>& pool) {
     return rep.fail(check, "outcomes differ (exact " + outcome_name<n>(e.rule, e.answer) + ", filtered " +
                                outcome_name<n>(f.rule, f.answer) + ") on " + desc);
   check_double_visibility<n>(rep, in, o, e);
+  check_sampled<n>(rep, in, e, desc);
   if (!e.answer) return rep.ran(check + "/" + e.rule);
   rep.ran(check + "/" + std::string(to_string(e.answer->visibility)));
   if (f.answer->visibility != e.answer->visibility)

@@ -1,9 +1,10 @@
 #pragma once
 // Building the visibility structure (bsp.hpp): P_AB - U P_ABOi by BSP set
 // operations (Naylor, Amanatides and Thibault 1990) with the Bajaj-Pascucci
-// split. Each occluder that survives culling is inserted into every visible
-// leaf of every piece, the biggest blockers first (occluder_order.hpp), and
-// a piece with no visible leaf left takes no more occluders.
+// split. Each occluder that survives culling (admit.hpp) is inserted into
+// every visible leaf of every piece, the biggest blockers first
+// (occluder_order.hpp), and a piece with no visible leaf left takes no more
+// occluders.
 // An occluder's blocked set is the union of two convex classes (all signs
 // >= 0, all <= 0, blocker.hpp); a cell meets class s only if every
 // hyperplane of the occluder has a vertex of the cell strictly on side s,
@@ -23,10 +24,10 @@
 #include <vector>
 
 #include "nvis/polytope/split.hpp"
+#include "nvis/visibility/admit.hpp"
 #include "nvis/visibility/bsp.hpp"
 #include "nvis/visibility/cell_sides.hpp"
 #include "nvis/visibility/grassmann.hpp"
-#include "nvis/visibility/occluder_order.hpp"
 #include "nvis/visibility/plane_table.hpp"
 
 namespace nvis {
@@ -40,11 +41,13 @@ class BspBuilder {
   static constexpr std::uint32_t none = UINT32_MAX;
   explicit BspBuilder(VisibilityStructure<K, n>& s) : s_(s) {}
 
-  void build() {
+  // `given[p]`, when present, is admitted_blockers(s, p, s.stats), already
+  // computed (and counted) by the caller.
+  void build(std::vector<std::vector<AdmittedBlocker<K, n>>> given = {}) {
     for (std::uint32_t p = 0; p < s_.shaft.pieces.size(); ++p) {
       s_.roots.push_back(add_leaf(s_.shaft.pieces[p].cone, none));
       std::vector<std::uint32_t> frontier{s_.roots.back()};
-      auto blockers = admitted(p);
+      auto blockers = p < given.size() ? std::move(given[p]) : admitted_blockers<K, n>(s_, p, s_.stats);
       // Once no visible leaf is left, later occluders have nothing to split.
       for (std::size_t k = 0; k < blockers.size() && !frontier.empty(); ++k)
         frontier = insert_blocker(p, blockers[k], frontier);
@@ -53,39 +56,7 @@ class BspBuilder {
   }
 
  private:
-  struct Admitted {
-    std::uint32_t occluder;
-    Blocker<K, n> blocker;
-  };
-
-  // The blockers of piece p that survive culling, in insertion order
-  // (occluder_order.hpp).
-  std::vector<Admitted> admitted(std::uint32_t p) {
-    std::vector<Admitted> out;
-    for (std::uint32_t o = 0; o < s_.occluders.size(); ++o)
-      if (auto b = admit(p, o)) out.push_back({o, std::move(*b)});
-    if (!s_.options.order) return out;
-    std::vector<Face<n>> faces;
-    for (const auto& a : out) faces.push_back(s_.occluders[a.occluder]);
-    std::vector<Admitted> sorted;
-    for (const std::uint32_t k : occluder_order<n>(s_.a_points, s_.b_points, faces))
-      sorted.push_back(std::move(out[k]));
-    return sorted;
-  }
-
-  std::optional<Blocker<K, n>> admit(std::uint32_t p, std::uint32_t o) {
-    const auto& piece = s_.shaft.pieces[p];
-    auto b = make_blocker<K, n>(s_.shaft, piece, s_.occluders[o], s_.options.cull);
-    if (!b) {
-      ++s_.stats.culled_empty;
-      return std::nullopt;
-    }
-    if (s_.options.cull && classes(piece.cone, *b, 0, none) == 0) {
-      ++s_.stats.culled_shaft;
-      return std::nullopt;
-    }
-    return b;
-  }
+  using Admitted = AdmittedBlocker<K, n>;
 
   std::vector<std::uint32_t> insert_blocker(std::uint32_t p, const Admitted& a,
                                             const std::vector<std::uint32_t>& frontier) {
@@ -282,8 +253,10 @@ Face<n> named_face(const std::vector<Point<n>>& pts, const std::string& what) {
 
 }  // namespace detail
 
+// The structure's input, faces and shaft, without the tree: what both the
+// builder and the lazy `visible` pre-pass (sampled.hpp) start from.
 template <class K, std::size_t n>
-VisibilityStructure<K, n> build_visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
+VisibilityStructure<K, n> visibility_input(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                            const std::vector<std::vector<Point<n>>>& occluders,
                                            BuildOptions options = {}) {
   VisibilityStructure<K, n> s;
@@ -295,7 +268,22 @@ VisibilityStructure<K, n> build_visibility(const std::vector<Point<n>>& a, const
   for (std::size_t i = 0; i < occluders.size(); ++i)
     s.occluders.push_back(detail::named_face<K, n>(occluders[i], "occluder " + std::to_string(i)));
   s.shaft = make_shaft<K, n>(A, B);
-  detail::BspBuilder<K, n>(s).build();
+  return s;
+}
+
+// The tree of a structure from visibility_input. `blockers[p]`, when given,
+// is admitted_blockers(s, p, s.stats), already computed and counted.
+template <class K, std::size_t n>
+void build_tree(VisibilityStructure<K, n>& s, std::vector<std::vector<AdmittedBlocker<K, n>>> blockers = {}) {
+  detail::BspBuilder<K, n>(s).build(std::move(blockers));
+}
+
+template <class K, std::size_t n>
+VisibilityStructure<K, n> build_visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
+                                           const std::vector<std::vector<Point<n>>>& occluders,
+                                           BuildOptions options = {}) {
+  VisibilityStructure<K, n> s = visibility_input<K, n>(a, b, occluders, options);
+  build_tree<K, n>(s);
   return s;
 }
 

@@ -6,13 +6,17 @@
 // every leaf of that label is proven to hold no real line: by the quadric
 // test (grassmann.hpp), on the leaf or on the parts of a few bisections of
 // it. A leaf that neither test settles makes the query fail with
-// visibility.undecided rather than guess (docs/visibility.md).
+// visibility.undecided rather than guess (docs/visibility.md). From scratch,
+// a sampled pre-pass answers `partial` first when it can (sampled.hpp).
 #include <cstddef>
 #include <optional>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "nvis/visibility/build.hpp"
 #include "nvis/visibility/cells.hpp"
+#include "nvis/visibility/sampled.hpp"
 #include "nvis/visibility/witness.hpp"
 
 namespace nvis {
@@ -21,9 +25,12 @@ enum class Visibility { None, Partial, Full };
 
 constexpr std::string_view to_string(Visibility v) {
   switch (v) {
-    case Visibility::None: return "none";
-    case Visibility::Partial: return "partial";
-    case Visibility::Full: return "full";
+    case Visibility::None:
+      return "none";
+    case Visibility::Partial:
+      return "partial";
+    case Visibility::Full:
+      return "full";
   }
   return "?";
 }
@@ -80,7 +87,8 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
         const auto& piece = s.shaft.pieces[p];
         if (pass == 0) {
           found[l] = witness_line<K, n>(cell, s.shaft, piece);
-        } else if (detail::reality<K, n>(cell, s.shaft, piece, refine_depth, found[l]) == detail::Reality::Undecided) {
+        } else if (detail::reality<K, n>(cell, s.shaft, piece, refine_depth, found[l]) ==
+                   detail::Reality::Undecided) {
           undecided[l] = true;
         }
       });
@@ -96,10 +104,21 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
   return out;
 }
 
+// The query from scratch. Lazy: the sampled pre-pass (sampled.hpp) answers
+// `partial` without a tree when two of its lines prove it; otherwise the
+// tree is built from the same admitted blockers and decides, as
+// visibility(build_visibility(a, b, occluders)) does.
 template <class K, std::size_t n>
 VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                const std::vector<std::vector<Point<n>>>& occluders) {
-  return visibility(build_visibility<K, n>(a, b, occluders));
+  auto s = visibility_input<K, n>(a, b, occluders);
+  std::vector<std::vector<AdmittedBlocker<K, n>>> blockers;
+  for (std::size_t p = 0; p < s.shaft.pieces.size(); ++p)
+    blockers.push_back(admitted_blockers<K, n>(s, p, s.stats));
+  const SampledWitnesses<n> w = sampled_witnesses<K, n>(s, blockers);
+  if (w.partial()) return {Visibility::Partial, w.visible, w.occluded};
+  build_tree<K, n>(s, std::move(blockers));
+  return visibility(s);
 }
 
 }  // namespace nvis

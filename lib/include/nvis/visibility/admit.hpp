@@ -1,0 +1,77 @@
+#pragma once
+// The blockers of a shaft piece that survive culling (docs/visibility.md,
+// "Construction"), in the order the builder inserts them. A (piece,
+// occluder) pair is dropped when O' is empty or lies outside conv(A u B)
+// (make_blocker), or, with `cull`, when neither sign class of the blocker
+// can meet the piece's minimal polytope: some hyperplane has no vertex of
+// the polytope strictly on its positive side and some none strictly on its
+// negative side. Both the builder (build.hpp) and the lazy pre-pass
+// (sampled.hpp) start from this list, so they see the same occluders.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "nvis/visibility/blocker.hpp"
+#include "nvis/visibility/bsp.hpp"
+#include "nvis/visibility/cell_sides.hpp"
+#include "nvis/visibility/occluder_order.hpp"
+
+namespace nvis {
+
+template <class K, std::size_t n>
+struct AdmittedBlocker {
+  std::uint32_t occluder;
+  Blocker<K, n> blocker;
+};
+
+// Bit 1: the cell may meet the blocker's class + (every hyperplane has a
+// vertex of the cell strictly on its positive side); bit 2: class -.
+template <class K, std::size_t n>
+int possible_classes(const LineCone<K, n>& c, const Blocker<K, n>& b) {
+  bool plus = true, minus = true;
+  for (std::size_t k = 0; k < b.planes.size() && (plus || minus); ++k) {
+    const Sides sd = strict_sides<K, line_space_dim<n>>(b.planes[k], c.vertices());
+    plus = plus && sd.positive;
+    minus = minus && sd.negative;
+  }
+  return (plus ? 1 : 0) | (minus ? 2 : 0);
+}
+
+// The blocker of occluder o for piece p, or nullopt when it is culled
+// (counted in `stats`).
+template <class K, std::size_t n>
+std::optional<Blocker<K, n>> admit_blocker(const VisibilityStructure<K, n>& s, std::size_t p, std::uint32_t o,
+                                           BuildStats& stats) {
+  const auto& piece = s.shaft.pieces[p];
+  auto b = make_blocker<K, n>(s.shaft, piece, s.occluders[o], s.options.cull);
+  if (!b) {
+    ++stats.culled_empty;
+    return std::nullopt;
+  }
+  if (s.options.cull && possible_classes<K, n>(piece.cone, *b) == 0) {
+    ++stats.culled_shaft;
+    return std::nullopt;
+  }
+  return b;
+}
+
+// The admitted blockers of piece p, the biggest blockers first when
+// options.order is set (occluder_order.hpp), else in input order.
+template <class K, std::size_t n>
+std::vector<AdmittedBlocker<K, n>> admitted_blockers(const VisibilityStructure<K, n>& s, std::size_t p,
+                                                     BuildStats& stats) {
+  std::vector<AdmittedBlocker<K, n>> out;
+  for (std::uint32_t o = 0; o < s.occluders.size(); ++o)
+    if (auto b = admit_blocker<K, n>(s, p, o, stats)) out.push_back({o, std::move(*b)});
+  if (!s.options.order) return out;
+  std::vector<Face<n>> faces;
+  for (const auto& a : out) faces.push_back(s.occluders[a.occluder]);
+  std::vector<AdmittedBlocker<K, n>> sorted;
+  for (const std::uint32_t k : occluder_order<n>(s.a_points, s.b_points, faces))
+    sorted.push_back(std::move(out[k]));
+  return sorted;
+}
+
+}  // namespace nvis

@@ -1,0 +1,262 @@
+// The lazy pre-pass of the `visible` query (sampled.hpp): whenever it answers,
+// the full BSP answers `partial` too, both witnesses pass an exact judge that
+// knows nothing of the line space, and Filtered and Exact prove the same
+// witnesses; random and grid-degenerate scenes (occluders touching A or B,
+// lying in their hyperplanes, sharing edges), n = 2..5. When it does not
+// answer, the lazy query gives the full build's answer and witnesses.
+#include <catch2/catch.hpp>
+#include <string>
+#include <utility>
+
+#include "generators/inputs.hpp"
+#include "nvis/kernels/kernels.hpp"
+#include "nvis/visibility/visibility.hpp"
+#include "test_visibility_scenes.hpp"
+
+using namespace nvis;
+using vis_test::Pts;
+
+namespace {
+
+template <std::size_t n>
+struct Scene {
+  Pts<n> a, b;
+  std::vector<Pts<n>> occ;
+};
+
+template <class K, std::size_t n>
+SampledWitnesses<n> pre_pass(const Scene<n>& sc) {
+  const auto s = visibility_input<K, n>(sc.a, sc.b, sc.occ);
+  BuildStats stats;
+  std::vector<std::vector<AdmittedBlocker<K, n>>> blockers;
+  for (std::size_t p = 0; p < s.shaft.pieces.size(); ++p)
+    blockers.push_back(admitted_blockers<K, n>(s, p, stats));
+  return sampled_witnesses<K, n>(s, blockers);
+}
+
+// The side of H_h that the homogeneous point x lies on (the sign of x's
+// homogenizing coordinate taken out).
+template <std::size_t n>
+int affine_side(const HVec<Exact, n>& h, const HVec<Exact, n>& x) {
+  return to_int(Exact::sign_dot(h, x)) * to_int(sign_of_coordinate<Exact, n + 1>(x, n));
+}
+
+// The independent judge of the line through w.a and w.b: 0 visible, 1
+// occluded, -1 neither (missing a face's interior, or grazing an occluder).
+// The segment judged runs between the line's exact points on H_A and H_B
+// (the witness points are doubles, possibly off a tilted face's plane); an
+// occluder blocks it when the line stabs its interior and the ends lie
+// strictly on opposite sides of its hyperplane.
+template <std::size_t n>
+int judge_line(const Segment<n>& w, const Scene<n>& sc) {
+  const Face<n> A = make_face<Exact, n>(sc.a), B = make_face<Exact, n>(sc.b);
+  if (stabs<Exact, n>(w.a, w.b, A) != Stab::Interior || stabs<Exact, n>(w.a, w.b, B) != Stab::Interior)
+    return -1;
+  const auto l = line_vec<Exact, n>(homogeneous<n>(w.a), homogeneous<n>(w.b));
+  const auto xa = meet_point<Exact, n>(l, hyperplane_covector<Exact, n>(A));
+  const auto xb = meet_point<Exact, n>(l, hyperplane_covector<Exact, n>(B));
+  bool graze = false;
+  for (const auto& pts : sc.occ) {
+    const Face<n> o = make_face<Exact, n>(pts);
+    const Stab st = stabs<Exact, n>(w.a, w.b, o);
+    if (st == Stab::Miss || st == Stab::InPlane) continue;
+    const auto ho = hyperplane_covector<Exact, n>(o);
+    if (affine_side<n>(ho, xa) * affine_side<n>(ho, xb) >= 0) continue;
+    if (st == Stab::Interior) return 1;
+    graze = true;
+  }
+  return graze ? -1 : 0;
+}
+
+template <std::size_t n>
+bool same(const std::optional<Segment<n>>& x, const std::optional<Segment<n>>& y) {
+  return x.has_value() == y.has_value() && (!x || (x->a == y->a && x->b == y->b));
+}
+
+// A simplex of n points around c (radius r), or its vertices snapped to
+// the half-integer grid.
+template <std::size_t n>
+Pts<n> simplex_around(gen::Rng& rng, const Point<n>& c, double r, bool grid) {
+  Pts<n> f;
+  for (std::size_t v = 0; v < n; ++v) {
+    Point<n> p = c;
+    for (auto& x : p)
+      x = grid ? 0.5 * std::round(2 * (x + gen::uniform(rng, -r, r))) : x + gen::uniform(rng, -r, r);
+    f.push_back(p);
+  }
+  return f;
+}
+
+// A and B tilted simplices (or boxes, n <= 3) near x_(n-1) = 0 and 1, with
+// m random simplices between them.
+template <std::size_t n>
+Scene<n> random_scene(gen::Rng& rng, std::size_t m) {
+  Scene<n> sc{vis_test::slab_face<n>(0, 1, 0), vis_test::slab_face<n>(0, 1, 1), {}};
+  const double ta = gen::uniform(rng, -0.3, 0.3), tb = gen::uniform(rng, -0.3, 0.3);
+  for (auto& p : sc.a) p[n - 1] += ta * p[0];
+  for (auto& p : sc.b) p[n - 1] += tb * p[0];
+  for (std::size_t k = 0; k < m; ++k) {
+    Point<n> c;
+    for (std::size_t i = 0; i + 1 < n; ++i) c[i] = gen::uniform(rng, -0.2, 1.2);
+    c[n - 1] = gen::uniform(rng, 0.2, 0.8);
+    sc.occ.push_back(simplex_around<n>(rng, c, gen::uniform(rng, 0.1, 0.4), false));
+  }
+  return sc;
+}
+
+// Grid scenes: A and B at heights 0 and 2, occluders with half-integer
+// vertices that often touch A or B, lie in their planes, share an edge
+// with the previous occluder, or pass through the faces' corners.
+template <std::size_t n>
+Scene<n> grid_scene(gen::Rng& rng, std::size_t m) {
+  Scene<n> sc{vis_test::slab_face<n>(0, 2, 0), vis_test::slab_face<n>(0, 2, 2), {}};
+  for (std::size_t k = 0; k < m; ++k) {
+    Point<n> c;
+    for (std::size_t i = 0; i + 1 < n; ++i) c[i] = 0.5 * static_cast<double>(gen::uniform_int(rng, -1, 5));
+    c[n - 1] = 0.5 * static_cast<double>(gen::uniform_int(rng, 0, 4));
+    Pts<n> f = simplex_around<n>(rng, c, 1.0, true);
+    if (k > 0 && gen::uniform_int(rng, 0, 2) == 0)
+      for (std::size_t v = 0; v + 1 < n; ++v) f[v] = sc.occ.back()[v];  // a shared (n-2)-face
+    if (gen::uniform_int(rng, 0, 5) == 0)
+      for (auto& p : f) p[n - 1] = 0;  // in A's hyperplane
+    sc.occ.push_back(f);
+  }
+  return sc;
+}
+
+struct Tally {
+  std::size_t scenes = 0, answered = 0, skipped = 0, undecided = 0, partial = 0;
+};
+
+// The full build's answer, or the rule it fails with.
+template <class K, std::size_t n>
+std::pair<std::optional<VisibilityAnswer<n>>, std::string> full_answer(const Scene<n>& sc, bool lazy) {
+  try {
+    return {
+        lazy ? visibility<K, n>(sc.a, sc.b, sc.occ) : visibility(build_visibility<K, n>(sc.a, sc.b, sc.occ)),
+        ""};
+  } catch (const Error& err) {
+    return {std::nullopt, err.rule()};
+  }
+}
+
+// One scene: Filtered and Exact pre-passes agree exactly; an answer is
+// `partial` for the full BSP (kernel K) and its witnesses are judged; the
+// lazy query gives the pre-pass's answer, or else the BSP's. The BSP may
+// fail with visibility.undecided where the pre-pass proves `partial`.
+template <class K, std::size_t n>
+void check_scene(const Scene<n>& sc, Tally& t) {
+  std::optional<SampledWitnesses<n>> f, e;
+  std::string rf, re;
+  try {
+    f = pre_pass<Filtered, n>(sc);
+  } catch (const Error& err) {
+    rf = err.rule();
+  }
+  try {
+    e = pre_pass<Exact, n>(sc);
+  } catch (const Error& err) {
+    re = err.rule();
+  }
+  REQUIRE(rf == re);
+  if (!f) return void(++t.skipped);
+  ++t.scenes;
+  CHECK(same<n>(f->visible, e->visible));
+  CHECK(same<n>(f->occluded, e->occluded));
+  CHECK(f->lines == e->lines);
+  if (f->visible) CHECK(judge_line<n>(*f->visible, sc) == 0);
+  if (f->occluded) CHECK(judge_line<n>(*f->occluded, sc) == 1);
+  const auto [lazy, lazy_rule] = full_answer<K, n>(sc, true);
+  const auto [full, full_rule] = full_answer<K, n>(sc, false);
+  if (!full) {
+    CHECK(full_rule == "visibility.undecided");
+    ++t.undecided;
+  }
+  if (full && full->visibility == Visibility::Partial) ++t.partial;
+  if (f->partial()) {
+    ++t.answered;
+    if (full) CHECK(full->visibility == Visibility::Partial);
+    REQUIRE(lazy);
+    CHECK(lazy->visibility == Visibility::Partial);
+    CHECK(same<n>(lazy->visible, f->visible));
+    CHECK(same<n>(lazy->occluded, f->occluded));
+    return;
+  }
+  CHECK(lazy_rule == full_rule);
+  if (!full) return;
+  REQUIRE(lazy);
+  CHECK(lazy->visibility == full->visibility);
+  CHECK(same<n>(lazy->visible, full->visible));
+  CHECK(same<n>(lazy->occluded, full->occluded));
+  // A one-sided proof never contradicts the tree.
+  if (f->visible) CHECK(full->visibility != Visibility::None);
+  if (f->occluded) CHECK(full->visibility != Visibility::Full);
+}
+
+template <class K, std::size_t n>
+Tally run_family(bool grid, std::size_t scenes, std::size_t max_occ, std::uint64_t seed) {
+  gen::Rng rng(seed);
+  Tally t;
+  for (std::size_t i = 0; i < scenes; ++i) {
+    const auto m = static_cast<std::size_t>(gen::uniform_int(rng, 0, static_cast<std::int64_t>(max_occ)));
+    const Scene<n> sc = grid ? grid_scene<n>(rng, m) : random_scene<n>(rng, m);
+    INFO("n = " << n << (grid ? " grid" : " random") << " scene " << i << ", " << m << " occluders");
+    check_scene<K, n>(sc, t);
+  }
+  return t;
+}
+
+template <class K, std::size_t n>
+void run_dimension(std::size_t scenes, std::size_t max_occ, std::uint64_t seed) {
+  for (const bool grid : {false, true}) {
+    const Tally t = run_family<K, n>(grid, scenes, max_occ, seed + (grid ? 1 : 0));
+    INFO("n = " << n << (grid ? " grid" : " random") << ": " << t.answered << " of " << t.scenes
+                << " answered (BSP partial on " << t.partial << "), " << t.skipped
+                << " refused, BSP undecided on " << t.undecided);
+    if (!grid) CHECK(t.answered > 0);  // the check above is not vacuous
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the pre-pass proves partial only where the BSP does, with judged witnesses in n = 2 and 3") {
+  run_dimension<Filtered, 2>(40, 6, 11);
+  run_dimension<Filtered, 3>(30, 6, 21);
+  run_dimension<Exact, 3>(6, 3, 31);
+}
+
+TEST_CASE("the pre-pass proves partial only where the BSP does, with judged witnesses in n = 4") {
+  run_dimension<Filtered, 4>(6, 2, 41);
+}
+
+// The BSP of n = 5 scenes whose occluder reaches far into the shaft takes
+// seconds to minutes (docs/benchmarks.md), so the fast case takes small
+// occluders, and random and grid scenes are [slow].
+TEST_CASE("the pre-pass proves partial only where the BSP does, with judged witnesses in n = 5") {
+  const Pts<5> A = vis_test::slab_face<5>(0, 1, 0), B = vis_test::slab_face<5>(0, 1, 1);
+  Tally t;
+  check_scene<Filtered, 5>({A, B, {vis_test::slab_face<5>(0.4, 0.5, 0.5)}}, t);
+  CHECK(t.answered == 1);
+}
+
+TEST_CASE("the pre-pass on random and grid scenes in n = 5", "[slow]") {
+  run_dimension<Filtered, 5>(3, 1, 51);
+}
+
+TEST_CASE("the pre-pass stays out of full and none and never reads a zero sign as a proof") {
+  const Pts<3> A = vis_test::slab_face<3>(0, 1, 0), B = vis_test::slab_face<3>(0, 1, 1);
+  const Scene<3> empty{A, B, {}}, covered{A, B, {vis_test::slab_face<3>(-3, 3, 0.5)}};
+  const Scene<3> middle{A, B, {vis_test::slab_face<3>(0.4, 0.5, 0.5)}};
+  CHECK_FALSE(pre_pass<Filtered, 3>(empty).partial());
+  CHECK_FALSE(pre_pass<Filtered, 3>(covered).visible);
+  CHECK(pre_pass<Filtered, 3>(covered).occluded);
+  CHECK(pre_pass<Filtered, 3>(middle).partial());
+  // A wall through the centroids' line x = 0.5: the first pair and the
+  // first aimed line lie in its plane (all signs zero) and prove nothing;
+  // later candidates prove both witnesses.
+  const Pts<3> plate{{0.5, 0, 0.2}, {0.5, 1, 0.2}, {0.5, 1, 0.8}, {0.5, 0, 0.8}};
+  const Scene<3> wall{A, B, {plate}};
+  Tally t;
+  check_scene<Exact, 3>(wall, t);
+  CHECK(t.answered == 1);
+}
