@@ -10,14 +10,20 @@
 //    under a CPU-time limit (setrlimit), so one that would take longer is
 //    reported "exceeded" instead of hanging the run; larger counts of the
 //    same family are then not tried.
-// 3. Google Benchmark timings of `visible` and `visible_region` at small
-//    counts (statistics for the microsecond-scale queries).
+// 3. Google Benchmark timings of `visible` (lazy, with the sampled pre-pass
+//    of sampled.hpp), `visible_full` (the whole tree, then its decision) and
+//    `visible_region` at small counts (statistics for the microsecond-scale
+//    queries).
+// 4. The lazy table (printed before the sweep): n = 3, 1 .. 50 occluders,
+//    random and clustered, Filtered and Exact, the lazy query against the
+//    full build on the same scenes (seeds 1 .. NVIS_VIS_BENCH_SEEDS, default 10), with
+//    how many of them the pre-pass answered.
 //
 // Environment: NVIS_VIS_BENCH_MAX caps the occluder counts (default 200),
 // NVIS_VIS_BENCH_BUDGET is the CPU seconds per configuration (default 20),
 // NVIS_VIS_BENCH_DIMS the dimensions of the sweep (digits, default "2345"),
 // NVIS_VIS_BENCH_SWEEP=0 skips the sweep, NVIS_VIS_BENCH_OPTIONS=0 the
-// option table.
+// option table, NVIS_VIS_BENCH_LAZY=0 the lazy table.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -122,6 +128,16 @@ void bm_visible(benchmark::State& state, bool clustered) {
   const auto a = end_face<n>(0), b = end_face<n>(1);
   Visibility v = Visibility::Full;
   for (auto _ : state) v = visibility<K, n>(a, b, occ).visibility;
+  state.SetLabel(std::string(to_string(v)));
+}
+
+// The same query without the pre-pass: the whole tree, then its decision.
+template <class K, std::size_t n>
+void bm_visible_full(benchmark::State& state, bool clustered) {
+  const auto occ = occluders<n>(static_cast<std::size_t>(state.range(0)), clustered, 42);
+  const auto a = end_face<n>(0), b = end_face<n>(1);
+  Visibility v = Visibility::Full;
+  for (auto _ : state) v = visibility(build_visibility<K, n>(a, b, occ)).visibility;
   state.SetLabel(std::string(to_string(v)));
 }
 
@@ -243,9 +259,10 @@ std::string time_text(double seconds) {
 }
 
 // Runs f in a child limited to `budget` CPU seconds and 4 GiB; nullopt when
-// the child was stopped by the limit (or failed).
-template <class F>
-std::optional<SweepRow> in_child(F f, double budget, std::string& why) {
+// the child was stopped by the limit (or failed). Row is a plain struct
+// with a `verdict` text, sent back through a pipe.
+template <class Row = SweepRow, class F>
+std::optional<Row> in_child(F f, double budget, std::string& why) {
   int fd[2];
   if (pipe(fd) != 0) return std::nullopt;
   std::fflush(stdout);
@@ -256,7 +273,7 @@ std::optional<SweepRow> in_child(F f, double budget, std::string& why) {
     rlimit cpu{secs, secs + 2}, mem{rlim_t{4} << 30, rlim_t{4} << 30};
     setrlimit(RLIMIT_CPU, &cpu);
     setrlimit(RLIMIT_AS, &mem);
-    SweepRow row;
+    Row row;
     try {
       row = f();
     } catch (const std::bad_alloc&) {
@@ -268,7 +285,7 @@ std::optional<SweepRow> in_child(F f, double budget, std::string& why) {
     _exit(written == static_cast<ssize_t>(sizeof row) ? 0 : 4);
   }
   close(fd[1]);
-  SweepRow row;
+  Row row;
   const auto got = read(fd[0], &row, sizeof row);
   close(fd[0]);
   int status = 0;
@@ -325,6 +342,90 @@ void sweep(std::size_t cap, double budget, const std::string& dims) {
   if (dims.find('5') != std::string::npos) sweep_dimension<5>(cap, budget);
 }
 
+// The lazy `visible` query (sampled.hpp) against the full build, on the
+// same scenes: `seeds` scenes per row, each query timed by cpu_per_call,
+// medians over the scenes. The two run in separate children, so a full
+// build over the budget still leaves the lazy figures.
+struct LazyRow {
+  double seconds = 0;            // median CPU time per query
+  std::size_t answered = 0;      // scenes the pre-pass answered (lazy child)
+  std::size_t verdicts[3] = {};  // none / partial / full
+  char verdict[64] = {};
+};
+
+template <class K, std::size_t n>
+LazyRow lazy_one(std::size_t m, bool clustered, std::size_t seeds, bool lazy, double budget) {
+  LazyRow row;
+  std::vector<double> times;
+  const auto a = end_face<n>(0), b = end_face<n>(1);
+  for (std::size_t seed = 1; seed <= seeds; ++seed) {
+    const auto occ = occluders<n>(m, clustered, seed);
+    VisibilityAnswer<n> r;
+    std::size_t runs = 0;
+    const auto query = [&] {
+      r = lazy ? visibility<K, n>(a, b, occ) : visibility(build_visibility<K, n>(a, b, occ));
+    };
+    times.push_back(cpu_per_call(query, budget / 4 / static_cast<double>(seeds), runs));
+    ++row.verdicts[static_cast<int>(r.visibility)];
+    if (lazy) {
+      const auto s = visibility_input<K, n>(a, b, occ);
+      BuildStats stats;
+      std::vector<std::vector<AdmittedBlocker<K, n>>> blockers;
+      for (std::size_t p = 0; p < s.shaft.pieces.size(); ++p)
+        blockers.push_back(admitted_blockers<K, n>(s, p, stats));
+      row.answered += sampled_witnesses<K, n>(s, blockers).partial() ? 1 : 0;
+    }
+  }
+  row.seconds = median(times);
+  return row;
+}
+
+std::string ratio_text(double r) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, r >= 10 ? "%.0fx" : "%.1fx", r);
+  return buf;
+}
+
+std::string verdict_text(const LazyRow& r) {
+  return std::to_string(r.verdicts[0]) + "/" + std::to_string(r.verdicts[1]) + "/" +
+         std::to_string(r.verdicts[2]);
+}
+
+template <class K, std::size_t n>
+void lazy_family(bool clustered, std::size_t cap, double budget, std::size_t seeds) {
+  const char* dist = clustered ? "clustered" : "random";
+  for (std::size_t m : {1, 2, 5, 10, 20, 50}) {
+    if (m > cap) break;
+    std::string why_lazy, why_full;
+    const auto lazy = in_child<LazyRow>([&] { return lazy_one<K, n>(m, clustered, seeds, true, budget); },
+                                        budget, why_lazy);
+    const auto full = in_child<LazyRow>([&] { return lazy_one<K, n>(m, clustered, seeds, false, budget); },
+                                        budget, why_full);
+    std::printf("| %zu | %s | %s | %zu | %s | %s | %s | %s | %s |\n", n, dist, K::name, m,
+                lazy ? (std::to_string(lazy->answered) + " of " + std::to_string(seeds)).c_str() : "",
+                lazy ? time_text(lazy->seconds).c_str() : why_lazy.c_str(),
+                full ? time_text(full->seconds).c_str() : why_full.c_str(),
+                lazy && full ? ratio_text(full->seconds / lazy->seconds).c_str() : "",
+                full ? verdict_text(*full).c_str() : (lazy ? verdict_text(*lazy) + " (lazy)" : "").c_str());
+    std::fflush(stdout);
+  }
+}
+
+void lazy_table(std::size_t cap, double budget, std::size_t seeds) {
+  std::printf(
+      "\nlazy: the sampled pre-pass against the full build, n = 3, %zu scenes per row, medians;"
+      " CPU time per row and path capped at %s\n",
+      seeds, time_text(budget).c_str());
+  std::printf(
+      "| n | scene | kernel | occluders | pre-pass answered | lazy `visible` | full `visible` | speed-up |"
+      " verdicts none/partial/full |\n");
+  std::printf("| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | --- |\n");
+  for (bool clustered : {false, true}) {
+    lazy_family<Filtered, 3>(clustered, cap, budget, seeds);
+    lazy_family<Exact, 3>(clustered, cap, budget, seeds);
+  }
+}
+
 template <class K, std::size_t n>
 void register_all(std::int64_t max_occ) {
   const std::string k = K::name;
@@ -333,14 +434,19 @@ void register_all(std::int64_t max_occ) {
     const std::string tail = "/n=" + std::to_string(n) + "/" + dist + "/" + k;
     auto* v = benchmark::RegisterBenchmark(
         ("visible" + tail).c_str(), [clustered](benchmark::State& s) { bm_visible<K, n>(s, clustered); });
+    auto* f = benchmark::RegisterBenchmark(("visible_full" + tail).c_str(), [clustered](benchmark::State& s) {
+      bm_visible_full<K, n>(s, clustered);
+    });
     auto* r = benchmark::RegisterBenchmark(
         ("region" + tail).c_str(), [clustered](benchmark::State& s) { bm_region<K, n>(s, clustered); });
     for (std::int64_t m : {1, 2, 5, 10})
       if (m <= max_occ) {
         v->Arg(m);
+        f->Arg(m);
         r->Arg(m);
       }
     v->Unit(benchmark::kMillisecond);
+    f->Unit(benchmark::kMillisecond);
     r->Unit(benchmark::kMicrosecond);
   }
 }
@@ -358,6 +464,8 @@ int main(int argc, char** argv) {
     option_table<3>(std::min<std::size_t>(cap, 6));
     option_table<4>(std::min<std::size_t>(cap, 3));
   }
+  if (gen::env_u64("NVIS_VIS_BENCH_LAZY", 1) != 0)
+    lazy_table(std::min<std::size_t>(cap, 50), budget, gen::env_u64("NVIS_VIS_BENCH_SEEDS", 10));
   if (gen::env_u64("NVIS_VIS_BENCH_SWEEP", 1) != 0) sweep(cap, budget, dims && *dims ? dims : "2345");
   std::fflush(stdout);
   const auto small = static_cast<std::int64_t>(std::min<std::size_t>(cap, 10));
