@@ -368,12 +368,7 @@ LazyRow lazy_one(std::size_t m, bool clustered, std::size_t seeds, bool lazy, do
     times.push_back(cpu_per_call(query, budget / 4 / static_cast<double>(seeds), runs));
     ++row.verdicts[static_cast<int>(r.visibility)];
     if (lazy) {
-      const auto s = visibility_input<K, n>(a, b, occ);
-      BuildStats stats;
-      std::vector<std::vector<AdmittedBlocker<K, n>>> blockers;
-      for (std::size_t p = 0; p < s.shaft.pieces.size(); ++p)
-        blockers.push_back(admitted_blockers<K, n>(s, p, stats));
-      row.answered += sampled_witnesses<K, n>(s, blockers).partial() ? 1 : 0;
+      row.answered += sampled_witnesses<K, n>(a, b, occ).partial() ? 1 : 0;
     }
   }
   row.seconds = median(times);

@@ -11,6 +11,7 @@
 #include "generators/inputs.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/visibility.hpp"
+#include "nvis_fuzz/judge_witness.hpp"
 #include "test_visibility_scenes.hpp"
 
 using namespace nvis;
@@ -26,46 +27,16 @@ struct Scene {
 
 template <class K, std::size_t n>
 SampledWitnesses<n> pre_pass(const Scene<n>& sc) {
-  const auto s = visibility_input<K, n>(sc.a, sc.b, sc.occ);
-  BuildStats stats;
-  std::vector<std::vector<AdmittedBlocker<K, n>>> blockers;
-  for (std::size_t p = 0; p < s.shaft.pieces.size(); ++p)
-    blockers.push_back(admitted_blockers<K, n>(s, p, stats));
-  return sampled_witnesses<K, n>(s, blockers);
+  return sampled_witnesses<K, n>(sc.a, sc.b, sc.occ);
 }
 
-// The side of H_h that the homogeneous point x lies on (the sign of x's
-// homogenizing coordinate taken out).
-template <std::size_t n>
-int affine_side(const HVec<Exact, n>& h, const HVec<Exact, n>& x) {
-  return to_int(Exact::sign_dot(h, x)) * to_int(sign_of_coordinate<Exact, n + 1>(x, n));
-}
-
-// The independent judge of the line through w.a and w.b: 0 visible, 1
-// occluded, -1 neither (missing a face's interior, or grazing an occluder).
-// The segment judged runs between the line's exact points on H_A and H_B
-// (the witness points are doubles, possibly off a tilted face's plane); an
-// occluder blocks it when the line stabs its interior and the ends lie
-// strictly on opposite sides of its hyperplane.
+// The exact judge of the line through w.a and w.b (nvis_fuzz/judge_witness.hpp):
+// 0 visible, 1 occluded, -1 neither.
 template <std::size_t n>
 int judge_line(const Segment<n>& w, const Scene<n>& sc) {
-  const Face<n> A = make_face<Exact, n>(sc.a), B = make_face<Exact, n>(sc.b);
-  if (stabs<Exact, n>(w.a, w.b, A) != Stab::Interior || stabs<Exact, n>(w.a, w.b, B) != Stab::Interior)
-    return -1;
-  const auto l = line_vec<Exact, n>(homogeneous<n>(w.a), homogeneous<n>(w.b));
-  const auto xa = meet_point<Exact, n>(l, hyperplane_covector<Exact, n>(A));
-  const auto xb = meet_point<Exact, n>(l, hyperplane_covector<Exact, n>(B));
-  bool graze = false;
-  for (const auto& pts : sc.occ) {
-    const Face<n> o = make_face<Exact, n>(pts);
-    const Stab st = stabs<Exact, n>(w.a, w.b, o);
-    if (st == Stab::Miss || st == Stab::InPlane) continue;
-    const auto ho = hyperplane_covector<Exact, n>(o);
-    if (affine_side<n>(ho, xa) * affine_side<n>(ho, xb) >= 0) continue;
-    if (st == Stab::Interior) return 1;
-    graze = true;
-  }
-  return graze ? -1 : 0;
+  std::vector<Face<n>> occ;
+  for (const auto& pts : sc.occ) occ.push_back(make_face<Exact, n>(pts));
+  return nvis::fuzz::judge_witness<n>(w, make_face<Exact, n>(sc.a), make_face<Exact, n>(sc.b), occ);
 }
 
 template <std::size_t n>

@@ -74,4 +74,13 @@ std::vector<AdmittedBlocker<K, n>> admitted_blockers(const VisibilityStructure<K
   return sorted;
 }
 
+// The admitted blockers of every piece of s.
+template <class K, std::size_t n>
+std::vector<std::vector<AdmittedBlocker<K, n>>> admitted_per_piece(const VisibilityStructure<K, n>& s,
+                                                                   BuildStats& stats) {
+  std::vector<std::vector<AdmittedBlocker<K, n>>> out;
+  for (std::size_t p = 0; p < s.shaft.pieces.size(); ++p) out.push_back(admitted_blockers<K, n>(s, p, stats));
+  return out;
+}
+
 }  // namespace nvis

@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "nvis/visibility/admit.hpp"
+#include "nvis/visibility/build.hpp"
 #include "nvis/visibility/witness.hpp"
 
 namespace nvis {
@@ -202,6 +203,15 @@ SampledWitnesses<n> sampled_witnesses(const VisibilityStructure<K, n>& s,
     ++pair;
   }
   return w;
+}
+
+// The pre-pass alone, from the inputs: what the lazy query would prove.
+template <class K, std::size_t n>
+SampledWitnesses<n> sampled_witnesses(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
+                                      const std::vector<std::vector<Point<n>>>& occluders) {
+  const auto s = visibility_input<K, n>(a, b, occluders);
+  BuildStats stats;
+  return sampled_witnesses<K, n>(s, admitted_per_piece<K, n>(s, stats));
 }
 
 }  // namespace nvis

@@ -112,9 +112,7 @@ template <class K, std::size_t n>
 VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                const std::vector<std::vector<Point<n>>>& occluders) {
   auto s = visibility_input<K, n>(a, b, occluders);
-  std::vector<std::vector<AdmittedBlocker<K, n>>> blockers;
-  for (std::size_t p = 0; p < s.shaft.pieces.size(); ++p)
-    blockers.push_back(admitted_blockers<K, n>(s, p, s.stats));
+  auto blockers = admitted_per_piece<K, n>(s, s.stats);
   const SampledWitnesses<n> w = sampled_witnesses<K, n>(s, blockers);
   if (w.partial()) return {Visibility::Partial, w.visible, w.occluded};
   build_tree<K, n>(s, std::move(blockers));
