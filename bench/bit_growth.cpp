@@ -65,8 +65,9 @@ void one_chain(std::ostream& out, std::size_t chain, std::size_t length) {
     input = std::max(input, bit_length<D>(h));
     cur = bench::follow(split(*cur, h), spec[step].side);
     if (!cur) break;
-    out << n << "," << chain << "," << step + 1 << "," << cur->num_vertices() << "," << max_bits<D>(cur->vertices())
-        << "," << mean_bits<D>(cur->vertices()) << "," << input << "," << hadamard_bits(D, input) << "\n";
+    out << n << "," << chain << "," << step + 1 << "," << cur->num_vertices() << ","
+        << max_bits<D>(cur->vertices()) << "," << mean_bits<D>(cur->vertices()) << "," << input << ","
+        << hadamard_bits(D, input) << "\n";
     out.flush();
   }
 }

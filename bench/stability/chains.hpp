@@ -85,9 +85,9 @@ LineCone<K, n> start_cone(const bench::FacePoints<n>& f, Start start) {
 // then replayed only that far: the splits were drawn to keep the minimal
 // start's parts small, and from the non-minimal start they need not).
 template <std::size_t n>
-std::vector<LineCone<Exact, n>> exact_replay(const bench::FacePoints<n>& faces, const bench::ChainSpec<n>& spec,
-                                             Start start = Start::Minimal, std::size_t max_size = SIZE_MAX,
-                                             bool* capped = nullptr) {
+std::vector<LineCone<Exact, n>> exact_replay(const bench::FacePoints<n>& faces,
+                                             const bench::ChainSpec<n>& spec, Start start = Start::Minimal,
+                                             std::size_t max_size = SIZE_MAX, bool* capped = nullptr) {
   std::vector<LineCone<Exact, n>> ref{start_cone<Exact, n>(faces, start)};
   for (const auto& s : spec) {
     auto next = bench::follow(split(ref.back(), flat_vec<Exact, n>(s.flat, 1)), s.side);

@@ -17,8 +17,8 @@ namespace nvis::bench {
 
 class CpuTable : public benchmark::ConsoleReporter {
  public:
-  CpuTable(std::vector<std::string> columns, std::string baseline, std::string focus, std::vector<std::string> anchors,
-           std::string csv_path)
+  CpuTable(std::vector<std::string> columns, std::string baseline, std::string focus,
+           std::vector<std::string> anchors, std::string csv_path)
       : columns_(std::move(columns)),
         baseline_(std::move(baseline)),
         focus_(std::move(focus)),
@@ -56,7 +56,8 @@ class CpuTable : public benchmark::ConsoleReporter {
   void print() const {
     std::map<std::string, bool> groups;
     for (const auto& [name, t] : us_) groups[name.substr(0, name.rfind('/'))] = true;
-    std::printf("\nCPU us per call (median), in brackets the ratio to %s in this run\n%-24s", baseline_.c_str(), "group");
+    std::printf("\nCPU us per call (median), in brackets the ratio to %s in this run\n%-24s",
+                baseline_.c_str(), "group");
     for (const auto& c : columns_) std::printf(" %17s", c.c_str());
     for (const auto& a : anchors_) std::printf(" %12s", (a + "/" + focus_).c_str());
     std::printf("\n");

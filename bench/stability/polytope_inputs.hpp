@@ -27,10 +27,14 @@ enum class Shape { Standard, Random, Quad, Octagon };
 
 inline std::string to_string(Shape s) {
   switch (s) {
-    case Shape::Standard: return "standard";
-    case Shape::Random: return "random";
-    case Shape::Quad: return "quad";
-    case Shape::Octagon: return "octagon";
+    case Shape::Standard:
+      return "standard";
+    case Shape::Random:
+      return "random";
+    case Shape::Quad:
+      return "quad";
+    case Shape::Octagon:
+      return "octagon";
   }
   return "?";
 }
@@ -117,7 +121,8 @@ double raw_side(const std::array<HPoint<n>, n - 1>& pts, const std::array<double
 // on the affine hyperplane {x : h_F(x) . m = 0}, which is linear in x; then
 // that point is moved by a relative amount `nudge` (0 for none).
 template <std::size_t n>
-std::array<HPoint<n>, n - 1> flat_through(gen::Rng& rng, const std::array<double, line_space_dim<n>>& m, double nudge) {
+std::array<HPoint<n>, n - 1> flat_through(gen::Rng& rng, const std::array<double, line_space_dim<n>>& m,
+                                          double nudge) {
   std::array<HPoint<n>, n - 1> pts;
   for (std::size_t i = 0; i + 2 < n; ++i) pts[i] = homogeneous<n>(gen::random_point<n>(rng, -0.5, 1.5));
   std::array<double, n + 1> c;
@@ -159,7 +164,8 @@ std::array<double, line_space_dim<n>> target_bivector(gen::Rng& rng, const LineC
     for (std::size_t i = 0; i < D; ++i) m[i] += w * a[i];
   }
   if (toward_vertex <= 0) return m;
-  const auto idx = static_cast<std::size_t>(gen::uniform_int(rng, 0, static_cast<std::int64_t>(c.num_vertices()) - 1));
+  const auto idx =
+      static_cast<std::size_t>(gen::uniform_int(rng, 0, static_cast<std::int64_t>(c.num_vertices()) - 1));
   const auto v = unit_scaled<D>(Filtered::approx<D>(c.vertex(idx)));
   const auto mu = unit_scaled<D>(m);
   for (std::size_t i = 0; i < D; ++i) m[i] = v[i] + toward_vertex * (mu[i] - v[i]);
@@ -178,7 +184,9 @@ std::optional<Cone<D, K>> follow(SplitResult<D, K>&& r, int side) {
 // The cap on the vertices of a chain's polytopes (NVIS_MAX_VERTICES,
 // default 1000): a 2-neighborly polytope split into p and N-p vertices gets
 // p(N-p) new ones, so unchecked chains in n >= 4 reach many thousands.
-inline std::size_t max_vertices() { return gen::env_u64("NVIS_MAX_VERTICES", 1000); }
+inline std::size_t max_vertices() {
+  return gen::env_u64("NVIS_MAX_VERTICES", 1000);
+}
 
 // A random side, or the other one when that part exists and the chosen one
 // exceeds the vertex cap.
@@ -187,7 +195,8 @@ int pick_side(gen::Rng& rng, const SplitResult<D, K>& r) {
   const int side = gen::uniform_int(rng, 0, 1) ? 1 : -1;
   const auto& chosen = side > 0 ? r.positive : r.negative;
   const auto& other = side > 0 ? r.negative : r.positive;
-  if (chosen && other && chosen->num_vertices() > max_vertices() && other->num_vertices() < chosen->num_vertices())
+  if (chosen && other && chosen->num_vertices() > max_vertices() &&
+      other->num_vertices() < chosen->num_vertices())
     return -side;
   return side;
 }

@@ -10,11 +10,11 @@
 // description of the cone's facets plus h >= 0 (and plus h <= 0) from
 // scratch, the way a user would call it.
 #define GMPRATIONAL
-#include <cdd/setoper.h>
 #include <cdd/cdd.h>
-#include <ppl.hh>
+#include <cdd/setoper.h>
 
 #include <cstddef>
+#include <ppl.hh>
 
 #include "nvis/polytope/cone.hpp"
 

@@ -152,10 +152,12 @@ std::vector<ChainCase<n>> make_chains(int k, std::size_t count) {
     const std::uint64_t seed =
         gen::env_u64("NVIS_SEED", 1) * 104729 + n * 1009 + static_cast<std::uint64_t>(k) * 31 + c;
     ChainCase<n> cc{bench::face_pair<n>(shape, seed), {}, {}, {}, {}};
-    cc.spec = bench::make_chain<n>(bench::minimal_cone<Filtered, n>(cc.faces), 30, seed, std::ldexp(1.0, -k), 0, true);
+    cc.spec = bench::make_chain<n>(bench::minimal_cone<Filtered, n>(cc.faces), 30, seed, std::ldexp(1.0, -k),
+                                   0, true);
     cc.ref = stab::exact_replay<n>(cc.faces, cc.spec);
     bool capped = false;
-    cc.nonmin_ref = stab::exact_replay<n>(cc.faces, cc.spec, stab::Start::NonMinimal, 4 * bench::max_vertices(), &capped);
+    cc.nonmin_ref =
+        stab::exact_replay<n>(cc.faces, cc.spec, stab::Start::NonMinimal, 4 * bench::max_vertices(), &capped);
     cc.nonmin_spec = cc.spec;
     if (capped) cc.nonmin_spec.resize(cc.nonmin_ref.size() - 1);
     out.push_back(std::move(cc));

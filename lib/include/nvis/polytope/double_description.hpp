@@ -133,10 +133,11 @@ class DoubleDescription {
     if constexpr (!K::certified) {
       pairs_ += step_pairs;
       if (pairs_ > kFloatingPairLimit)
-        throw Error("cone.floating_limit", "the double description of a floating-point kernel passed " +
-                                               std::to_string(static_cast<long long>(kFloatingPairLimit)) +
-                                               " adjacency tests, its cap; a certified kernel (filtered) gives the "
-                                               "exact cone");
+        throw Error("cone.floating_limit",
+                    "the double description of a floating-point kernel passed " +
+                        std::to_string(static_cast<long long>(kFloatingPairLimit)) +
+                        " adjacency tests, its cap; a certified kernel (filtered) gives the "
+                        "exact cone");
     }
   }
 
@@ -144,9 +145,10 @@ class DoubleDescription {
   static void check_floating_cap(std::size_t rays) {
     if constexpr (!K::certified)
       if (rays > kFloatingRayLimit)
-        throw Error("cone.floating_limit", "the double description of a floating-point kernel passed " +
-                                               std::to_string(kFloatingRayLimit) +
-                                               " rays, its cap; a certified kernel (filtered) gives the exact cone");
+        throw Error("cone.floating_limit",
+                    "the double description of a floating-point kernel passed " +
+                        std::to_string(kFloatingRayLimit) +
+                        " rays, its cap; a certified kernel (filtered) gives the exact cone");
   }
 
   // Over twice the most facets seen for a face pair in general position
