@@ -107,7 +107,7 @@ TEST_CASE("fuzz regression: Filtered vectors with subnormal coordinates normaliz
 // signs saw a perturbed cone in general position, whose double description
 // passed 287,000 rays at its 30th generator and ran for hours, within the
 // Upper-Bound cap. A floating kernel now stops at a fixed ray cap with an
-// error that names it. About 5 s in Release (the cap's last steps), so it is
+// error that names it. About 1.5 s in Release (the caps' last steps), so it is
 // left out of the sanitizer run.
 TEST_CASE("fuzz regression: Double's n = 5 minimal_polytope stops at the floating ray cap", "[slow]") {
   const std::vector<Point<5>> a{{-0x1.cp+31, -0x1.8p-20, 0x1p+39, 0x1p+52, -0x1.cp+32},
