@@ -119,12 +119,17 @@ enum class Blocks { No, Yes, Unsure };
 // is shown (a zero sign decides nothing).
 template <class K, std::size_t n>
 Blocks blocks(const Blocker<K, n>& b, const LineVec<K, n>& l) {
-  const Sides sd = strict_sides<K, line_space_dim<n>>(l, b.planes);
-  if (sd.positive && sd.negative) return Blocks::No;
-  if (!sd.positive && !sd.negative) return Blocks::Unsure;
-  for (const auto& h : b.planes)
-    if (K::sign_dot(h, l) == Sign::Zero) return Blocks::Unsure;
-  return Blocks::Yes;
+  thread_local std::vector<Sign> sign;
+  sign.resize(b.planes.size());
+  K::template sign_dots<line_space_dim<n>>(l, b.planes, sign);
+  bool pos = false, neg = false, zero = false;
+  for (const Sign s : sign) {
+    pos = pos || s == Sign::Positive;
+    neg = neg || s == Sign::Negative;
+    zero = zero || s == Sign::Zero;
+  }
+  if (pos && neg) return Blocks::No;
+  return zero || (!pos && !neg) ? Blocks::Unsure : Blocks::Yes;
 }
 
 enum class Seen { Visible, Occluded, Unsure };
