@@ -37,3 +37,38 @@ TEST_CASE("for_each_adjacent reports the pair loop's adjacent pairs, in order") 
           CHECK(got == expect);
         }
 }
+
+// for_each_adjacent_across (the split's crossing edges when a cone does not
+// store its edges) must report exactly the adjacent pairs (a, b) with a in
+// one mask and b in the other, each once, a from the first mask.
+TEST_CASE("for_each_adjacent_across reports the adjacent pairs across two masks") {
+  std::mt19937 rng(17);
+  for (const std::size_t vertices : {2u, 70u, 150u})
+    for (const double density : {0.3, 0.9})
+      for (const std::size_t min_common : {0u, 4u, 13u}) {
+        const std::size_t facets = 81;
+        std::bernoulli_distribution on_facet(density);
+        std::vector<IndexSet> on(vertices, IndexSet(facets));
+        for (auto& s : on)
+          for (std::size_t f = 0; f < facets; ++f)
+            if (on_facet(rng)) s.insert(f);
+        std::vector<std::uint32_t> all(vertices);
+        for (std::uint32_t v = 0; v < vertices; ++v) all[v] = v;
+        AdjacencyTest pairwise(on, all, facets, min_common), batch(on, all, facets, min_common);
+        // Three classes, as the signs of a split: 0 in `from`, 1 in `to`, 2 in neither.
+        std::vector<int> side(vertices);
+        std::vector<std::uint64_t> from(batch.rays_words(), 0), to(batch.rays_words(), 0);
+        for (std::size_t v = 0; v < vertices; ++v) {
+          side[v] = static_cast<int>(rng() % 3);
+          if (side[v] == 0) from[v / 64] |= std::uint64_t{1} << (v % 64);
+          if (side[v] == 1) to[v / 64] |= std::uint64_t{1} << (v % 64);
+        }
+        std::vector<std::pair<std::size_t, std::size_t>> expect, got;
+        for (std::size_t a = 0; a < vertices; ++a)
+          for (std::size_t b = 0; b < vertices; ++b)
+            if (side[a] == 0 && side[b] == 1 && pairwise.adjacent(a, b)) expect.emplace_back(a, b);
+        batch.for_each_adjacent_across(from, to, [&](std::size_t a, std::size_t b) { got.emplace_back(a, b); });
+        INFO("vertices " << vertices << ", density " << density << ", min_common " << min_common);
+        CHECK(got == expect);
+      }
+}

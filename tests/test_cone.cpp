@@ -1,6 +1,7 @@
 // Cones of the line space: hull, split, lattice and validator, on every
 // certified kernel, with Filtered and Exact required to agree exactly.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <random>
 
 #include "nvis/geometry/line_space.hpp"
@@ -119,6 +120,64 @@ TEST_CASE("split chains: both parts valid, Filtered and Exact identical") {
   const auto r = validate(ce, true);
   INFO((r.ok() ? "" : r.problems.front()));
   CHECK(r.ok());
+}
+
+namespace {
+
+// A part's vertices by their facet sets, sorted: vertex order depends on
+// the order the crossing edges are found in, the facets' order does not.
+template <std::size_t D, class K>
+std::vector<std::vector<std::size_t>> incidence_rows(const Cone<D, K>& c) {
+  std::vector<std::vector<std::size_t>> rows;
+  for (std::size_t v = 0; v < c.num_vertices(); ++v) {
+    rows.emplace_back();
+    c.facets_of(v).for_each([&](std::size_t f) { rows.back().push_back(f); });
+  }
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+template <std::size_t D, class K>
+Cone<D, K> with_derived_edges(const Cone<D, K>& c) {
+  return Cone<D, K>(c.vertices(), c.facets(), c.incidence(), c.edges());
+}
+
+template <std::size_t n>
+void check_stored_and_derived_edges_agree(unsigned seed) {
+  constexpr std::size_t D = line_space_dim<n>;
+  std::mt19937 rng(seed);
+  auto c = Cone<D, Exact>::hull(simplex_lines<Exact, n>());
+  for (int step = 0; step < 8; ++step) {
+    const auto h = random_vec<Exact, D>(rng, 3);
+    const auto lazy = split(c, h), stored = split(with_derived_edges(c), h);
+    REQUIRE(lazy.positive.has_value() == stored.positive.has_value());
+    REQUIRE(lazy.negative.has_value() == stored.negative.has_value());
+    for (const bool pos : {true, false}) {
+      const auto& a = pos ? lazy.positive : lazy.negative;
+      const auto& b = pos ? stored.positive : stored.negative;
+      if (!a) continue;
+      REQUIRE(a->num_facets() == b->num_facets());
+      REQUIRE(incidence_rows(*a) == incidence_rows(*b));
+      REQUIRE(a->edges().size() == b->edges().size());
+    }
+    const auto& next = lazy.positive && (!lazy.negative || lazy.positive->num_vertices() <= 60) ? lazy.positive
+                                                                                                : lazy.negative;
+    if (!next) break;
+    c = *next;
+  }
+  const auto r = validate(c, D <= 10);
+  INFO((r.ok() ? "" : r.problems.front()));
+  CHECK(r.ok());
+}
+
+}  // namespace
+
+// A split finds the edges it cuts among the stored edges, or, when the
+// cone does not store them (every split part for D >= 4), as the adjacent
+// pairs of a positive and a negative vertex: both must give the same parts.
+TEST_CASE("split: crossing edges from stored and from derived edges give the same parts") {
+  check_stored_and_derived_edges_agree<3>(21);
+  check_stored_and_derived_edges_agree<4>(22);
 }
 
 // The word-wise adjacency test (one AND per common facet over the vertices'

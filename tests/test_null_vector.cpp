@@ -18,8 +18,10 @@ Support<D> support_of(std::vector<std::array<Interval, D>> planes, std::uint32_t
                       std::vector<std::uint32_t> on) {
   auto t = std::make_shared<SupportTable<D>>();
   t->planes = std::move(planes);
-  t->rows = {witness, static_cast<std::uint32_t>(on.size())};
-  t->rows.insert(t->rows.end(), on.begin(), on.end());
+  t->words = (t->planes.size() + 63) / 64;
+  t->witness = {witness};
+  t->on.assign(t->words, 0);
+  for (const std::uint32_t i : on) t->on[i / 64] |= std::uint64_t{1} << (i % 64);
   return Support<D>{t, 0};
 }
 

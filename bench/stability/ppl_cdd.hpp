@@ -10,8 +10,12 @@
 // description of the cone's facets plus h >= 0 (and plus h <= 0) from
 // scratch, the way a user would call it.
 #define GMPRATIONAL
-#include <cdd/cdd.h>
+// setoper.h first (cddtypes.h uses its set_type without including it);
+// clang-format would sort it after cdd.h.
+// clang-format off
 #include <cdd/setoper.h>
+#include <cdd/cdd.h>
+// clang-format on
 
 #include <cstddef>
 #include <ppl.hh>

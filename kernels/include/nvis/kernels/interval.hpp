@@ -39,7 +39,11 @@ inline IntervalSign interval_sign(const Interval& x) {
 template <std::size_t D>
 std::array<Interval, D> normalized(std::array<Interval, D> v) {
   double m = 0;
-  for (const auto& x : v) m = std::fmax(m, std::fmax(std::fabs(x.inf()), std::fabs(x.sup())));
+  // Plain comparisons, not std::fmax (a libm call per element, 4 % of a
+  // Filtered split at n = 5); a NaN end is skipped as fmax would.
+  for (const auto& x : v)
+    for (const double e : {std::fabs(x.inf()), std::fabs(x.sup())})
+      if (e > m) m = e;
   if (!(m > 0) || !std::isfinite(m)) return v;
   int e = 0;
   std::frexp(m, &e);

@@ -11,6 +11,11 @@
 // constructed vertex. A vertex made by a split also keeps the hyperplanes it
 // lies on (support.hpp), from which a tight enclosure can be re-derived
 // without the exact value (null_vector.hpp).
+//
+// The exact value with its enclosure, and the re-derived enclosure, are
+// allocated only once made: most vertices of a Filtered split never need
+// either, and holding them inline (15 mpz_init/clear and 720 bytes per
+// vertex at n = 5) was a quarter of that split's time.
 #include <array>
 #include <atomic>
 #include <functional>
@@ -30,25 +35,24 @@ class LazyExact {
   using Parent = std::shared_ptr<const LazyExact>;
 
   explicit LazyExact(std::function<ExactVector<D>()> recipe) : recipe_(std::move(recipe)) {}
-  explicit LazyExact(ExactVector<D> value)
-      : value_(std::move(value)), tight_(enclosure<D>(value_)), ready_(true) {}
+  explicit LazyExact(ExactVector<D> value) : value_(make_value(std::move(value))), ready_(true) {}
   // combine(h, r1, r2) = (h.r1) r2 - (h.r2) r1, on the ray described by `support` (may be empty).
   LazyExact(Parent h, Parent r1, Parent r2, Support<D> support)
       : parents_{std::move(h), std::move(r1), std::move(r2)}, support_(std::move(support)) {}
 
   const ExactVector<D>& get() const {
     if (!ready_) std::call_once(once_, [this] { evaluate(); });
-    return value_;
+    return value_->exact;
   }
 
   bool evaluated() const { return ready_; }
 
   // The tight enclosure of the exact value; only once evaluated().
-  const std::array<Interval, D>& tight() const { return tight_; }
+  const std::array<Interval, D>& tight() const { return value_->tight; }
 
   // The enclosure re-derived from the support; only once sharpened().
   bool sharpened() const { return sharp_state_ == State::Sharp; }
-  const std::array<Interval, D>& sharp() const { return sharp_; }
+  const std::array<Interval, D>& sharp() const { return *sharp_; }
 
   // Re-derive the enclosure from the support, once; true when this call
   // made one (so a sign worth retrying).
@@ -57,7 +61,7 @@ class LazyExact {
     bool made = false;
     std::call_once(sharp_once_, [this, &made] {
       if (const auto x = null_vector<D>(support_)) {
-        sharp_ = *x;
+        sharp_ = std::make_unique<const std::array<Interval, D>>(*x);
         made = true;
       }
       sharp_state_ = made ? State::Sharp : State::Failed;
@@ -68,10 +72,19 @@ class LazyExact {
  private:
   enum class State { Untried, Sharp, Failed };
 
+  struct Value {
+    ExactVector<D> exact;
+    std::array<Interval, D> tight;
+  };
+
+  static std::unique_ptr<const Value> make_value(ExactVector<D> e) {
+    const auto tight = enclosure<D>(e);
+    return std::make_unique<const Value>(Value{std::move(e), tight});
+  }
+
   void evaluate() const {
-    value_ =
-        recipe_ ? recipe_() : exact_combine<D>(parents_[0]->get(), parents_[1]->get(), parents_[2]->get());
-    tight_ = enclosure<D>(value_);
+    value_ = make_value(recipe_ ? recipe_()
+                                : exact_combine<D>(parents_[0]->get(), parents_[1]->get(), parents_[2]->get()));
     recipe_ = nullptr;
     for (auto& p : parents_) p.reset();
     ready_ = true;
@@ -81,8 +94,8 @@ class LazyExact {
   mutable std::function<ExactVector<D>()> recipe_;
   mutable std::array<Parent, 3> parents_;
   Support<D> support_;
-  mutable ExactVector<D> value_;
-  mutable std::array<Interval, D> tight_, sharp_;
+  mutable std::unique_ptr<const Value> value_;
+  mutable std::unique_ptr<const std::array<Interval, D>> sharp_;
   mutable std::atomic<bool> ready_{false};
   mutable std::atomic<State> sharp_state_{State::Untried};
 };

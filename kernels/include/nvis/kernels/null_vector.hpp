@@ -103,7 +103,10 @@ std::optional<std::array<Interval, D>> null_vector(const Support<D>& s) {
   static_assert(D >= 2);
   RoundingGuard guard;
   detail::Echelon<D> e;
-  for (std::uint32_t i = 0; i < s.count() && e.rank + 1 < D; ++i) e.add(s.plane(i));
+  s.for_each_plane([&](const std::array<Interval, D>& p) {
+    e.add(p);
+    return e.rank + 1 < D;
+  });
   if (e.rank + 1 < D) return std::nullopt;
   std::array<Interval, D> x = e.null_vector();
   const auto& w = s.table->planes[s.witness()];

@@ -67,22 +67,41 @@ class AdjacencyTest {
   // per word, so only the rays b that reach min_common are tested.
   template <class F>
   void for_each_adjacent(F&& f) {
-    const std::size_t m = constraints_of_.rows(), w = rays_on_.words();
-    plane_.resize((planes + 1) * w);
-    for (std::size_t a = 0; a < m; ++a) {
-      count_common(a, a / 64);
-      for (std::size_t i = a / 64; i < w; ++i) {
-        std::uint64_t x = reaches(i);
-        if (i == a / 64) x &= a % 64 == 63 ? 0 : ~std::uint64_t{0} << (a % 64 + 1);
-        for (; x; x &= x - 1) {
-          const std::size_t b = i * 64 + countr_zero64(x);
-          if (b < m && adjacent(a, b)) f(a, b);
-        }
-      }
-    }
+    const std::size_t m = constraints_of_.rows();
+    for (std::size_t a = 0; a < m; ++a)
+      for_each_candidate(a, a / 64, [&](std::size_t i) {
+        return i == a / 64 ? (a % 64 == 63 ? 0 : ~std::uint64_t{0} << (a % 64 + 1)) : ~std::uint64_t{0};
+      }, f);
   }
 
+  // f(a, b) for every adjacent pair with a in `from` and b in `to` (masks
+  // over the rays, rays_words() words each): the pairs the double
+  // description step needs, rays on opposite sides of a hyperplane.
+  template <class F>
+  void for_each_adjacent_across(const std::vector<std::uint64_t>& from, const std::vector<std::uint64_t>& to,
+                                F&& f) {
+    for (std::size_t i = 0; i < from.size(); ++i)
+      for (std::uint64_t x = from[i]; x; x &= x - 1)
+        for_each_candidate(i * 64 + countr_zero64(x), 0, [&](std::size_t j) { return to[j]; }, f);
+  }
+
+  std::size_t rays_words() const { return rays_on_.words(); }
+
  private:
+  // f(a, b) for the rays b of words first.. that `mask(word)` keeps, reach
+  // min_common and pass adjacent(a, b).
+  template <class M, class F>
+  void for_each_candidate(std::size_t a, std::size_t first, M&& mask, F& f) {
+    const std::size_t m = constraints_of_.rows(), w = rays_on_.words();
+    plane_.resize((planes + 1) * w);
+    count_common(a, first);
+    for (std::size_t i = first; i < w; ++i)
+      for (std::uint64_t x = reaches(i) & mask(i); x; x &= x - 1) {
+        const std::size_t b = i * 64 + countr_zero64(x);
+        if (b < m && adjacent(a, b)) f(a, b);
+      }
+  }
+
   // The counters of for_each_adjacent: per word i of rays, the number of
   // a's constraints each ray is on, as bit planes (bit k of plane_[j w + i]
   // is bit j of ray 64 i + k's count), then the rays whose count passed what

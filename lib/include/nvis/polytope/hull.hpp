@@ -62,9 +62,8 @@ inline std::vector<Edge> combinatorial_edges(const std::vector<IndexSet>& on,
   for (std::uint32_t v : among) width = std::max(width, on[v].words() * 64);
   AdjacencyTest test(on, among, width, min_common);
   std::vector<Edge> edges;
-  for (std::size_t a = 0; a < among.size(); ++a)
-    for (std::size_t b = a + 1; b < among.size(); ++b)
-      if (test.adjacent(a, b)) edges.push_back({among[a], among[b]});
+  if (among.size() < 2) return edges;
+  test.for_each_adjacent([&](std::size_t a, std::size_t b) { edges.push_back({among[a], among[b]}); });
   return edges;
 }
 

@@ -86,6 +86,27 @@ inline void check_lattice(const FaceLattice& l, std::size_t d, ValidationReport&
   }
 }
 
+// The edges (stored or derived) are the lattice's 1-faces, which face
+// enumeration finds from the incidences by another route.
+template <std::size_t D, class K>
+void check_lattice_edges(const Cone<D, K>& c, const FaceLattice& l, ValidationReport& r) {
+  if (l.levels.size() < 2) return;
+  std::vector<Edge> from_lattice;
+  for (const auto& e : l.levels[l.levels.size() - 2]) {
+    std::vector<std::uint32_t> ends;
+    e.for_each([&](std::size_t v) { ends.push_back(static_cast<std::uint32_t>(v)); });
+    if (ends.size() == 2) from_lattice.push_back({ends[0], ends[1]});
+  }
+  auto have = c.edges();
+  for (auto& e : have)
+    if (e[0] > e[1]) std::swap(e[0], e[1]);
+  std::sort(from_lattice.begin(), from_lattice.end());
+  std::sort(have.begin(), have.end());
+  if (from_lattice != have)
+    r.problems.push_back("edges (" + std::to_string(have.size()) + ") differ from the face lattice's (" +
+                         std::to_string(from_lattice.size()) + ")");
+}
+
 }  // namespace detail
 
 template <std::size_t D, class K>
@@ -93,7 +114,11 @@ ValidationReport validate(const Cone<D, K>& c, bool lattice = false) {
   ValidationReport r;
   detail::check_incidences(c, r);
   detail::check_edges(c, r);
-  if (lattice && r.ok()) detail::check_lattice(face_lattice(c), D - 1, r);
+  if (lattice && r.ok()) {
+    const FaceLattice l = face_lattice(c);
+    detail::check_lattice(l, D - 1, r);
+    detail::check_lattice_edges(c, l, r);
+  }
   return r;
 }
 
