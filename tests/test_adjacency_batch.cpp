@@ -67,7 +67,8 @@ TEST_CASE("for_each_adjacent_across reports the adjacent pairs across two masks"
         for (std::size_t a = 0; a < vertices; ++a)
           for (std::size_t b = 0; b < vertices; ++b)
             if (side[a] == 0 && side[b] == 1 && pairwise.adjacent(a, b)) expect.emplace_back(a, b);
-        batch.for_each_adjacent_across(from, to, [&](std::size_t a, std::size_t b) { got.emplace_back(a, b); });
+        batch.for_each_adjacent_across(from, to,
+                                       [&](std::size_t a, std::size_t b) { got.emplace_back(a, b); });
         INFO("vertices " << vertices << ", density " << density << ", min_common " << min_common);
         CHECK(got == expect);
       }

@@ -1,7 +1,7 @@
 // Cones of the line space: hull, split, lattice and validator, on every
 // certified kernel, with Filtered and Exact required to agree exactly.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <random>
 
 #include "nvis/geometry/line_space.hpp"
@@ -160,8 +160,9 @@ void check_stored_and_derived_edges_agree(unsigned seed) {
       REQUIRE(incidence_rows(*a) == incidence_rows(*b));
       REQUIRE(a->edges().size() == b->edges().size());
     }
-    const auto& next = lazy.positive && (!lazy.negative || lazy.positive->num_vertices() <= 60) ? lazy.positive
-                                                                                                : lazy.negative;
+    const auto& next = lazy.positive && (!lazy.negative || lazy.positive->num_vertices() <= 60)
+                           ? lazy.positive
+                           : lazy.negative;
     if (!next) break;
     c = *next;
   }

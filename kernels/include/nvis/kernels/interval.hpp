@@ -39,7 +39,7 @@ inline IntervalSign interval_sign(const Interval& x) {
 template <std::size_t D>
 std::array<Interval, D> normalized(std::array<Interval, D> v) {
   double m = 0;
-  // Plain comparisons, not std::fmax (a libm call per element, 4 % of a
+  // Plain comparisons, not std::fmax (a libm call per element, 3.7 % of a
   // Filtered split at n = 5); a NaN end is skipped as fmax would.
   for (const auto& x : v)
     for (const double e : {std::fabs(x.inf()), std::fabs(x.sup())})

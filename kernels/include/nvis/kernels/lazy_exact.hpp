@@ -15,7 +15,8 @@
 // The exact value with its enclosure, and the re-derived enclosure, are
 // allocated only once made: most vertices of a Filtered split never need
 // either, and holding them inline (15 mpz_init/clear and 720 bytes per
-// vertex at n = 5) was a quarter of that split's time.
+// vertex at n = 5) was, with two smaller costs, half of that split
+// (docs/benchmarks.md, "Lazy edges").
 #include <array>
 #include <atomic>
 #include <functional>
@@ -83,8 +84,8 @@ class LazyExact {
   }
 
   void evaluate() const {
-    value_ = make_value(recipe_ ? recipe_()
-                                : exact_combine<D>(parents_[0]->get(), parents_[1]->get(), parents_[2]->get()));
+    value_ = make_value(
+        recipe_ ? recipe_() : exact_combine<D>(parents_[0]->get(), parents_[1]->get(), parents_[2]->get()));
     recipe_ = nullptr;
     for (auto& p : parents_) p.reset();
     ready_ = true;

@@ -69,9 +69,12 @@ class AdjacencyTest {
   void for_each_adjacent(F&& f) {
     const std::size_t m = constraints_of_.rows();
     for (std::size_t a = 0; a < m; ++a)
-      for_each_candidate(a, a / 64, [&](std::size_t i) {
-        return i == a / 64 ? (a % 64 == 63 ? 0 : ~std::uint64_t{0} << (a % 64 + 1)) : ~std::uint64_t{0};
-      }, f);
+      for_each_candidate(
+          a, a / 64,
+          [&](std::size_t i) {
+            return i == a / 64 ? (a % 64 == 63 ? 0 : ~std::uint64_t{0} << (a % 64 + 1)) : ~std::uint64_t{0};
+          },
+          f);
   }
 
   // f(a, b) for every adjacent pair with a in `from` and b in `to` (masks
@@ -82,7 +85,8 @@ class AdjacencyTest {
                                 F&& f) {
     for (std::size_t i = 0; i < from.size(); ++i)
       for (std::uint64_t x = from[i]; x; x &= x - 1)
-        for_each_candidate(i * 64 + countr_zero64(x), 0, [&](std::size_t j) { return to[j]; }, f);
+        for_each_candidate(
+            i * 64 + countr_zero64(x), 0, [&](std::size_t j) { return to[j]; }, f);
   }
 
   std::size_t rays_words() const { return rays_on_.words(); }

@@ -29,7 +29,8 @@ class Cone {
 
   Cone() = default;
   // `incidence[i]`: the facets vertex i lies on.
-  Cone(std::vector<Vec> vertices, std::vector<Vec> facets, std::vector<IndexSet> incidence, std::vector<Edge> edges)
+  Cone(std::vector<Vec> vertices, std::vector<Vec> facets, std::vector<IndexSet> incidence,
+       std::vector<Edge> edges)
       : vertices_(std::move(vertices)),
         facets_(std::move(facets)),
         incidence_(std::move(incidence)),

@@ -208,7 +208,8 @@ std::shared_ptr<const SupportTable<D>> support_table(const Cone<D, K>& cone,
     while (w < hi && a.contains(w) && b.contains(w)) ++w;  // w < hi for every valid cone
     t->witness[c] = w;
     std::uint64_t* row = t->on.data() + c * t->words;
-    for (std::size_t k = 0; k < std::min({a.words(), b.words(), t->words}); ++k) row[k] = a.word(k) & b.word(k);
+    for (std::size_t k = 0; k < std::min({a.words(), b.words(), t->words}); ++k)
+      row[k] = a.word(k) & b.word(k);
   }
   return t;
 }

@@ -33,37 +33,50 @@ void check_incidences(const Cone<D, K>& c, ValidationReport& r) {
     for (std::size_t f = 0; f < c.num_facets(); ++f) {
       const Sign s = K::sign_dot(c.facet(f), c.vertex(v));
       const bool on = c.incident(v, f);
-      if (on && s != Sign::Zero) r.problems.push_back("vertex " + std::to_string(v) + " is not on facet " + std::to_string(f));
+      if (on && s != Sign::Zero)
+        r.problems.push_back("vertex " + std::to_string(v) + " is not on facet " + std::to_string(f));
       if (!on && s != Sign::Positive)
-        r.problems.push_back("vertex " + std::to_string(v) + " is not strictly inside facet " + std::to_string(f));
+        r.problems.push_back("vertex " + std::to_string(v) + " is not strictly inside facet " +
+                             std::to_string(f));
       per_facet[f] += on;
     }
-    if (c.facets_of(v).count() < D - 1) r.problems.push_back("vertex " + std::to_string(v) + " lies on fewer than D-1 facets");
+    if (c.facets_of(v).count() < D - 1)
+      r.problems.push_back("vertex " + std::to_string(v) + " lies on fewer than D-1 facets");
   }
   for (std::size_t f = 0; f < c.num_facets(); ++f)
-    if (per_facet[f] < D - 1) r.problems.push_back("facet " + std::to_string(f) + " has fewer than D-1 vertices");
+    if (per_facet[f] < D - 1)
+      r.problems.push_back("facet " + std::to_string(f) + " has fewer than D-1 vertices");
+}
+
+// Reports unless the cone's edges are `expect` (as sets of unordered pairs).
+template <std::size_t D, class K>
+void compare_edges(const Cone<D, K>& c, std::vector<Edge> expect, const std::string& what,
+                   ValidationReport& r) {
+  auto have = c.edges();
+  for (auto* list : {&have, &expect}) {
+    for (auto& e : *list)
+      if (e[0] > e[1]) std::swap(e[0], e[1]);
+    std::sort(list->begin(), list->end());
+  }
+  if (expect != have)
+    r.problems.push_back("edges (" + std::to_string(have.size()) + ") differ from " + what + " (" +
+                         std::to_string(expect.size()) + ")");
 }
 
 template <std::size_t D, class K>
 void check_edges(const Cone<D, K>& c, ValidationReport& r) {
   std::vector<std::uint32_t> all(c.num_vertices());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
-  auto expect = combinatorial_edges(c.incidence(), all, D - 2);
-  auto have = c.edges();
-  for (auto& e : have)
-    if (e[0] > e[1]) std::swap(e[0], e[1]);
-  std::sort(expect.begin(), expect.end());
-  std::sort(have.begin(), have.end());
-  if (expect != have)
-    r.problems.push_back("stored edges (" + std::to_string(have.size()) + ") differ from the adjacency test's (" +
-                         std::to_string(expect.size()) + ")");
+  compare_edges(c, combinatorial_edges(c.incidence(), all, D - 2), "the adjacency test's", r);
 }
 
 inline void check_lattice(const FaceLattice& l, std::size_t d, ValidationReport& r) {
   r.f_vector = l.f_vector();
   long euler = 0;
-  for (std::size_t i = 0; i < r.f_vector.size(); ++i) euler += (i % 2 ? -1 : 1) * static_cast<long>(r.f_vector[i]);
-  if (euler != 1 - (d % 2 ? -1 : 1)) r.problems.push_back("Euler-Poincare fails: alternating sum " + std::to_string(euler));
+  for (std::size_t i = 0; i < r.f_vector.size(); ++i)
+    euler += (i % 2 ? -1 : 1) * static_cast<long>(r.f_vector[i]);
+  if (euler != 1 - (d % 2 ? -1 : 1))
+    r.problems.push_back("Euler-Poincare fails: alternating sum " + std::to_string(euler));
   for (const auto& v : l.levels.back())
     if (v.count() != 1) r.problems.push_back("a minimal face is not a single vertex");
   if (l.levels.size() >= 2)
@@ -97,14 +110,7 @@ void check_lattice_edges(const Cone<D, K>& c, const FaceLattice& l, ValidationRe
     e.for_each([&](std::size_t v) { ends.push_back(static_cast<std::uint32_t>(v)); });
     if (ends.size() == 2) from_lattice.push_back({ends[0], ends[1]});
   }
-  auto have = c.edges();
-  for (auto& e : have)
-    if (e[0] > e[1]) std::swap(e[0], e[1]);
-  std::sort(from_lattice.begin(), from_lattice.end());
-  std::sort(have.begin(), have.end());
-  if (from_lattice != have)
-    r.problems.push_back("edges (" + std::to_string(have.size()) + ") differ from the face lattice's (" +
-                         std::to_string(from_lattice.size()) + ")");
+  compare_edges(c, std::move(from_lattice), "the face lattice's", r);
 }
 
 }  // namespace detail
