@@ -14,7 +14,8 @@
 //    of sampled.hpp), `visible_full` (the whole tree, then its decision) and
 //    `visible_region` at small counts (statistics for the microsecond-scale
 //    queries).
-// 4. The lazy table (printed before the sweep): n = 3, 1 .. 50 occluders,
+// 4. The lazy table (printed before the sweep): n = 3 (or the digits of
+//    NVIS_VIS_BENCH_LAZY_DIMS; Exact only at n = 3), 1 .. 50 occluders,
 //    random and clustered, Filtered and Exact, the lazy query against the
 //    full build on the same scenes (seeds 1 .. NVIS_VIS_BENCH_SEEDS, default 10), with
 //    how many of them the pre-pass answered.
@@ -396,29 +397,40 @@ void lazy_family(bool clustered, std::size_t cap, double budget, std::size_t see
                                         budget, why_lazy);
     const auto full = in_child<LazyRow>([&] { return lazy_one<K, n>(m, clustered, seeds, false, budget); },
                                         budget, why_full);
+    // A child that caught an exception reports it in `verdict`, not as a
+    // row of zero counts.
+    if (lazy && lazy->verdict[0]) why_lazy = lazy->verdict;
+    if (full && full->verdict[0]) why_full = full->verdict;
+    const auto ok = [](const std::optional<LazyRow>& r) { return r && !r->verdict[0]; };
     std::printf("| %zu | %s | %s | %zu | %s | %s | %s | %s | %s |\n", n, dist, K::name, m,
-                lazy ? (std::to_string(lazy->answered) + " of " + std::to_string(seeds)).c_str() : "",
-                lazy ? time_text(lazy->seconds).c_str() : why_lazy.c_str(),
-                full ? time_text(full->seconds).c_str() : why_full.c_str(),
-                lazy && full ? ratio_text(full->seconds / lazy->seconds).c_str() : "",
-                full ? verdict_text(*full).c_str() : (lazy ? verdict_text(*lazy) + " (lazy)" : "").c_str());
+                ok(lazy) ? (std::to_string(lazy->answered) + " of " + std::to_string(seeds)).c_str() : "",
+                ok(lazy) ? time_text(lazy->seconds).c_str() : why_lazy.c_str(),
+                ok(full) ? time_text(full->seconds).c_str() : why_full.c_str(),
+                ok(lazy) && ok(full) ? ratio_text(full->seconds / lazy->seconds).c_str() : "",
+                ok(full) ? verdict_text(*full).c_str() : (ok(lazy) ? verdict_text(*lazy) + " (lazy)" : "").c_str());
     std::fflush(stdout);
   }
 }
 
-void lazy_table(std::size_t cap, double budget, std::size_t seeds) {
+// `dims`: the digits of the dimensions to run (NVIS_VIS_BENCH_LAZY_DIMS,
+// default "3"); Exact only at n = 3, where it is the certified baseline.
+void lazy_table(std::size_t cap, double budget, std::size_t seeds, const std::string& dims) {
   std::printf(
-      "\nlazy: the sampled pre-pass against the full build, n = 3, %zu scenes per row, medians;"
+      "\nlazy: the sampled pre-pass against the full build, n in {%s}, %zu scenes per row, medians;"
       " CPU time per row and path capped at %s\n",
-      seeds, time_text(budget).c_str());
+      dims.c_str(), seeds, time_text(budget).c_str());
   std::printf(
       "| n | scene | kernel | occluders | pre-pass answered | lazy `visible` | full `visible` | speed-up |"
       " verdicts none/partial/full |\n");
   std::printf("| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | --- |\n");
-  for (bool clustered : {false, true}) {
-    lazy_family<Filtered, 3>(clustered, cap, budget, seeds);
-    lazy_family<Exact, 3>(clustered, cap, budget, seeds);
-  }
+  for (const char d : dims)
+    for (bool clustered : {false, true}) {
+      if (d == '2') lazy_family<Filtered, 2>(clustered, cap, budget, seeds);
+      if (d == '3') lazy_family<Filtered, 3>(clustered, cap, budget, seeds);
+      if (d == '3') lazy_family<Exact, 3>(clustered, cap, budget, seeds);
+      if (d == '4') lazy_family<Filtered, 4>(clustered, cap, budget, seeds);
+      if (d == '5') lazy_family<Filtered, 5>(clustered, cap, budget, seeds);
+    }
 }
 
 template <class K, std::size_t n>
@@ -460,7 +472,8 @@ int main(int argc, char** argv) {
     option_table<4>(std::min<std::size_t>(cap, 3));
   }
   if (gen::env_u64("NVIS_VIS_BENCH_LAZY", 1) != 0)
-    lazy_table(std::min<std::size_t>(cap, 50), budget, gen::env_u64("NVIS_VIS_BENCH_SEEDS", 10));
+    lazy_table(std::min<std::size_t>(cap, 50), budget, gen::env_u64("NVIS_VIS_BENCH_SEEDS", 10),
+               std::getenv("NVIS_VIS_BENCH_LAZY_DIMS") ? std::getenv("NVIS_VIS_BENCH_LAZY_DIMS") : "3");
   if (gen::env_u64("NVIS_VIS_BENCH_SWEEP", 1) != 0) sweep(cap, budget, dims && *dims ? dims : "2345");
   std::fflush(stdout);
   const auto small = static_cast<std::int64_t>(std::min<std::size_t>(cap, 10));
