@@ -402,12 +402,13 @@ void lazy_family(bool clustered, std::size_t cap, double budget, std::size_t see
     if (lazy && lazy->verdict[0]) why_lazy = lazy->verdict;
     if (full && full->verdict[0]) why_full = full->verdict;
     const auto ok = [](const std::optional<LazyRow>& r) { return r && !r->verdict[0]; };
-    std::printf("| %zu | %s | %s | %zu | %s | %s | %s | %s | %s |\n", n, dist, K::name, m,
-                ok(lazy) ? (std::to_string(lazy->answered) + " of " + std::to_string(seeds)).c_str() : "",
-                ok(lazy) ? time_text(lazy->seconds).c_str() : why_lazy.c_str(),
-                ok(full) ? time_text(full->seconds).c_str() : why_full.c_str(),
-                ok(lazy) && ok(full) ? ratio_text(full->seconds / lazy->seconds).c_str() : "",
-                ok(full) ? verdict_text(*full).c_str() : (ok(lazy) ? verdict_text(*lazy) + " (lazy)" : "").c_str());
+    std::printf(
+        "| %zu | %s | %s | %zu | %s | %s | %s | %s | %s |\n", n, dist, K::name, m,
+        ok(lazy) ? (std::to_string(lazy->answered) + " of " + std::to_string(seeds)).c_str() : "",
+        ok(lazy) ? time_text(lazy->seconds).c_str() : why_lazy.c_str(),
+        ok(full) ? time_text(full->seconds).c_str() : why_full.c_str(),
+        ok(lazy) && ok(full) ? ratio_text(full->seconds / lazy->seconds).c_str() : "",
+        ok(full) ? verdict_text(*full).c_str() : (ok(lazy) ? verdict_text(*lazy) + " (lazy)" : "").c_str());
     std::fflush(stdout);
   }
 }
