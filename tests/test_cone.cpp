@@ -71,6 +71,39 @@ TEST_CASE("hull of a square cone") {
   CHECK(r.f_vector == std::vector<std::size_t>{4, 4});
 }
 
+namespace {
+
+template <class F>
+std::string rule_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.rule();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+// Regression: edges() and the split size their bit rows by the facet count,
+// so a cone built by hand with an incidence past its facets wrote out of
+// bounds there (found in review). The constructors now refuse it by name.
+TEST_CASE("a hand-built cone with an incidence or edge out of range is refused, not read out of bounds") {
+  const auto c = Cone<3, Exact>::hull(simplex_lines<Exact, 2>());
+  auto past = c.incidence();
+  past[0].insert(c.num_facets() + 70);
+  CHECK(rule_of([&] { Cone<3, Exact>(c.vertices(), c.facets(), past); }) == "cone.incidence");
+  CHECK(rule_of([&] { Cone<3, Exact>(c.vertices(), c.facets(), past, c.edges()); }) == "cone.incidence");
+  auto fewer = c.incidence();
+  fewer.pop_back();
+  CHECK(rule_of([&] { Cone<3, Exact>(c.vertices(), c.facets(), fewer); }) == "cone.incidence");
+  const std::vector<Edge> bad{{0, static_cast<std::uint32_t>(c.num_vertices())}};
+  CHECK(rule_of([&] { Cone<3, Exact>(c.vertices(), c.facets(), c.incidence(), bad); }) == "cone.edge");
+  auto last = c.incidence();
+  last[0].insert(c.num_facets() - 1);
+  CHECK(rule_of([&] { Cone<3, Exact>(c.vertices(), c.facets(), last); }) == "no error");
+}
+
 TEST_CASE("minimal polytope of two standard triangles: f-vector (9,30,47,36,12)") {
   const auto c = Cone<6, Filtered>::hull(simplex_lines<Filtered, 3>());
   const auto r = validate(c, true);

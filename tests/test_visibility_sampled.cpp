@@ -231,3 +231,28 @@ TEST_CASE("the pre-pass stays out of full and none and never reads a zero sign a
   check_scene<Exact, 3>(wall, t);
   CHECK(t.answered == 1);
 }
+
+// Regression: an occluder with one corner just inside the shaft (the
+// clustered n = 4 bench scene of seed 9; in n = 3 a triangle poking 0.001
+// into the prism) blocks a set of lines of tiny but positive measure. Aimed
+// at its vertex centroid, outside the shaft, the pre-pass missed them, and
+// the tree's cell witnesses missed its thin occluded cells, so both ended
+// in visibility.undecided; aimed at a point of O' inside conv(A u B)
+// (blocker_point.hpp), both prove `partial`.
+TEST_CASE("an occluder that only grazes the shaft is proven to block, in n = 3 and 4") {
+  Tally t3;
+  const Pts<3> tri{{0.999, 0.5, 0.5}, {1.3, 0.3, 0.45}, {1.3, 0.7, 0.55}};
+  check_scene<Filtered, 3>({vis_test::slab_face<3>(0, 1, 0), vis_test::slab_face<3>(0, 1, 1), {tri}}, t3);
+  CHECK(t3.answered == 1);
+  CHECK(t3.undecided == 0);
+  const Pts<4> A{{0, 0, 0, 0}, {1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}};
+  const Pts<4> B{{0, 0, 0, 1}, {1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}};
+  const Pts<4> O{{0.40783317636974115, 0.46459647421741912, 0.51158685212831523, 0.57821496319900056},
+                 {0.3469390313290926, 0.36056763590398966, 0.52837800408235502, 0.4995541245246603},
+                 {0.27169901491687909, 0.34401034498603478, 0.38331336856437848, 0.49386172061876088},
+                 {0.33414525534541362, 0.36864207163844109, 0.50295938018676123, 0.56705758789803606}};
+  Tally t4;
+  check_scene<Filtered, 4>({A, B, {O}}, t4);
+  CHECK(t4.answered == 1);
+  CHECK(t4.undecided == 0);
+}

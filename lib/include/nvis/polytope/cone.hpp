@@ -10,8 +10,10 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "nvis/kernels/error.hpp"
 #include "nvis/kernels/sign.hpp"
 #include "nvis/polytope/adjacency.hpp"
 #include "nvis/polytope/index_set.hpp"
@@ -35,10 +37,14 @@ class Cone {
         facets_(std::move(facets)),
         incidence_(std::move(incidence)),
         edges_(std::move(edges)),
-        has_edges_(true) {}
+        has_edges_(true) {
+    check();
+  }
   // Without its edges: edges() derives them.
   Cone(std::vector<Vec> vertices, std::vector<Vec> facets, std::vector<IndexSet> incidence)
-      : vertices_(std::move(vertices)), facets_(std::move(facets)), incidence_(std::move(incidence)) {}
+      : vertices_(std::move(vertices)), facets_(std::move(facets)), incidence_(std::move(incidence)) {
+    check();
+  }
 
   static Cone hull(const std::vector<Vec>& generators);
 
@@ -57,18 +63,8 @@ class Cone {
 
   // The edges (pairs of adjacent vertices, lower index first): the stored
   // ones, or those the combinatorial adjacency test accepts.
-  std::vector<Edge> edges() const {
-    if (has_edges_) return edges_;
-    std::vector<Edge> out;
-    if (vertices_.size() < 2) return out;
-    std::vector<std::uint32_t> all(vertices_.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
-    AdjacencyTest test(incidence_, all, facets_.size(), D - 2);
-    test.for_each_adjacent([&](std::size_t a, std::size_t b) {
-      out.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)});
-    });
-    return out;
-  }
+  // (Defined in hull.hpp, beside combinatorial_edges.)
+  std::vector<Edge> edges() const;
 
   // Is x in the closed cone (every facet's inequality holds)?
   bool contains(const Vec& x) const {
@@ -85,6 +81,23 @@ class Cone {
   }
 
  private:
+  // The split and the adjacency test index bit rows by these numbers, so a
+  // cone built by hand with an incidence past its facets, or an edge past
+  // its vertices, is refused here rather than read out of bounds there.
+  void check() const {
+    if (incidence_.size() != vertices_.size())
+      throw Error("cone.incidence", "a cone needs one facet set per vertex (" +
+                                        std::to_string(incidence_.size()) + " sets for " +
+                                        std::to_string(vertices_.size()) + " vertices)");
+    for (const IndexSet& on : incidence_)
+      if (on.reaches(facets_.size()))
+        throw Error("cone.incidence", "a vertex lies on a facet the cone does not have (it has " +
+                                          std::to_string(facets_.size()) + " facets)");
+    for (const Edge& e : edges_)
+      if (e[0] >= vertices_.size() || e[1] >= vertices_.size() || e[0] == e[1])
+        throw Error("cone.edge", "an edge must join two distinct vertices of the cone");
+  }
+
   std::vector<Vec> vertices_;
   std::vector<Vec> facets_;
   std::vector<IndexSet> incidence_;

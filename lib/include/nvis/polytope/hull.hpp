@@ -68,6 +68,14 @@ inline std::vector<Edge> combinatorial_edges(const std::vector<IndexSet>& on,
 }
 
 template <std::size_t D, class K>
+std::vector<Edge> Cone<D, K>::edges() const {
+  if (has_edges_) return edges_;
+  std::vector<std::uint32_t> all(vertices_.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<std::uint32_t>(i);
+  return combinatorial_edges(incidence_, all, D - 2);
+}
+
+template <std::size_t D, class K>
 Cone<D, K> Cone<D, K>::hull(const std::vector<Vec>& generators) {
   DoubleDescription<D, K> dd;
   std::vector<std::uint32_t> live;

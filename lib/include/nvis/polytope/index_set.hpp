@@ -33,6 +33,13 @@ class IndexSet {
     return c;
   }
 
+  // Does the set hold an element >= bound?
+  bool reaches(std::size_t bound) const {
+    for (std::size_t i = bound / 64; i < w_.size(); ++i)
+      if (w_[i] & (i == bound / 64 ? ~std::uint64_t{0} << (bound % 64) : ~std::uint64_t{0})) return true;
+    return false;
+  }
+
   // Is every element of this set in `o`?
   bool subset_of(const IndexSet& o) const {
     for (std::size_t i = 0; i < w_.size(); ++i)

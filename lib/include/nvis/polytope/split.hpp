@@ -184,13 +184,12 @@ std::vector<Edge> crossing_edges(const Cone<D, K>& cone, const std::vector<Sign>
 // The supports of the cut vertices (support.hpp): each lies on h and on the
 // facets common to its edge's ends, and strictly inside every other facet
 // of the cone (a facet holding a positive combination of two points of the
-// cone holds both); the first of those is its witness. Returns the table
-// and each cut vertex's offset in it.
+// cone holds both); the first of those is its witness. Row c of the table
+// is cut vertex c's.
 template <std::size_t D, class K>
 std::shared_ptr<const SupportTable<D>> support_table(const Cone<D, K>& cone,
                                                      const typename K::template Vec<D>& h,
-                                                     const std::vector<Edge>& cut_edge,
-                                                     std::vector<std::uint32_t>& offset) {
+                                                     const std::vector<Edge>& cut_edge) {
   auto t = std::make_shared<SupportTable<D>>();
   t->planes.reserve(cone.num_facets() + 1);
   for (const auto& f : cone.facets()) t->planes.push_back(K::template enclosure<D>(f));
@@ -200,10 +199,8 @@ std::shared_ptr<const SupportTable<D>> support_table(const Cone<D, K>& cone,
   t->words = (cone.num_facets() + 64) / 64;
   t->witness.resize(cut_edge.size());
   t->on.assign(cut_edge.size() * t->words, 0);
-  offset.resize(cut_edge.size());
   for (std::size_t c = 0; c < cut_edge.size(); ++c) {
     const IndexSet &a = cone.facets_of(cut_edge[c][0]), &b = cone.facets_of(cut_edge[c][1]);
-    offset[c] = static_cast<std::uint32_t>(c);
     std::uint32_t w = 0;
     while (w < hi && a.contains(w) && b.contains(w)) ++w;  // w < hi for every valid cone
     t->witness[c] = w;
@@ -223,11 +220,10 @@ std::vector<typename K::template Vec<D>> cut_vertices(const Cone<D, K>& cone,
   std::vector<typename K::template Vec<D>> out;
   out.reserve(cut_edge.size());
   if constexpr (uses_support<K>) {
-    std::vector<std::uint32_t> offset;
-    const auto table = support_table<D, K>(cone, h, cut_edge, offset);
+    const auto table = support_table<D, K>(cone, h, cut_edge);
     for (std::size_t c = 0; c < cut_edge.size(); ++c)
       out.push_back(K::template combine<D>(h, cone.vertex(cut_edge[c][0]), cone.vertex(cut_edge[c][1]),
-                                           Support<D>{table, offset[c]}));
+                                           Support<D>{table, static_cast<std::uint32_t>(c)}));
   } else {
     for (const Edge& e : cut_edge) out.push_back(K::combine(h, cone.vertex(e[0]), cone.vertex(e[1])));
   }

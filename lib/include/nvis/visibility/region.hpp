@@ -34,6 +34,7 @@
 #include "nvis/polytope/face_pair.hpp"
 #include "nvis/polytope/split.hpp"
 #include "nvis/visibility/bsp.hpp"
+#include "nvis/visibility/face_chart.hpp"
 #include "nvis/visibility/line_maps.hpp"
 #include "nvis/visibility/region_filter.hpp"
 #include "nvis/visibility/volume.hpp"
@@ -58,19 +59,14 @@ class RegionQuery {
   // that every certified kernel prints the same doubles. `filter`: run the
   // interval filter where it applies (off only to measure it).
   explicit RegionQuery(const VisibilityStructure<K, n>& s, bool canonical = false, bool filter = true)
-      : s_(s), canonical_(canonical) {
-    const auto a = rounded<K, n + 1>(s.shaft.ha, true);
-    for (std::size_t k = 1; k < n; ++k)
-      if (std::fabs(a[k]) > std::fabs(a[drop_])) drop_ = k;
-    sign_ = to_int(sign_of_coordinate<K, n + 1>(s.shaft.ha, drop_));
-    for (std::size_t k = 0; k <= n; ++k) alpha_[k] = a[k];
-    for (const auto& piece : s.shaft.pieces) roots_.push_back(chart_hull(piece.a));
-    a_volume_ = volume(chart_hull(vertex_vecs<K, n>(s.shaft.A)));
+      : s_(s), canonical_(canonical), chart_(s.shaft.ha) {
+    for (const auto& piece : s.shaft.pieces) roots_.push_back(chart_.hull(piece.a));
+    a_volume_ = volume(chart_.hull(vertex_vecs<K, n>(s.shaft.A)));
     for (const auto& v : vertex_vecs<K, n>(s.shaft.B)) centroid_ = centroid_ ? K::add(*centroid_, v) : v;
     if constexpr (n == 3 && EnclosingKernel<K>) {
       auto roots = filter_roots();
       if (filter && !canonical && PolygonFilter<K>::applies(roots))
-        filter_.emplace(s, drop_, sign_, std::move(roots));
+        filter_.emplace(s, chart_.dropped(), chart_.sign(), std::move(roots));
     }
   }
 
@@ -101,7 +97,7 @@ class RegionQuery {
       // p lies in this piece's part of B (on H_A: the pieces with sigma_a = 1).
       if (ap == Sign::Zero ? piece.sigma_a < 0 : to_int(ap) != piece.sigma_a) continue;
       std::optional<Region> r = roots_[k];
-      if (s_.shaft.cones_in_pair[piece.pair] > 1) r = clip_to_cone(*r, piece.cone, P);
+      if (s_.shaft.cones_in_pair[piece.pair] > 1) r = chart_.clip_to_cone(*r, piece.cone, P);
       if (r) descend(s_.roots[k], *r, P, piece.sigma_b, seen);
     }
     for (const auto& r : seen) {
@@ -125,49 +121,8 @@ class RegionQuery {
       throw Error("point.not_on_face", "the point is not on face B, whose lines to A the structure holds");
   }
 
-  // A covector or point of R^(n+1) in the chart (coordinate drop_ removed);
-  // a covector u becomes sign (alpha_m u_k - u_m alpha_k), its restriction.
-  ChartVec chart_point(const HVec<K, n>& x) const {
-    return K::template apply<n>(
-        [m = drop_](auto, const auto& v) {
-          using T = std::decay_t<decltype(v[0])>;
-          std::array<T, n> t;
-          for (std::size_t k = 0, j = 0; k <= n; ++k)
-            if (k != m) t[j++] = T(v[k]);
-          return t;
-        },
-        x);
-  }
-
-  ChartVec chart_covector(const HVec<K, n>& u) const {
-    return K::template apply<n>(
-        [m = drop_, s = sign_](auto, const auto& w, const auto& a) {
-          using T = std::decay_t<decltype(w[0])>;
-          std::array<T, n> t;
-          for (std::size_t k = 0, j = 0; k <= n; ++k)
-            if (k != m) t[j++] = s > 0 ? T(a[m] * w[k] - w[m] * a[k]) : T(w[m] * a[k] - a[m] * w[k]);
-          return t;
-        },
-        u, s_.shaft.ha);
-  }
-
-  Region chart_hull(const std::vector<HVec<K, n>>& pts) const {
-    std::vector<ChartVec> t;
-    for (const auto& x : pts) t.push_back(chart_point(x));
-    return Region::hull(t);
-  }
-
   ChartVec restricted(std::size_t plane, const HVec<K, n>& P) const {
-    return chart_covector(through_point<K, n>(s_.planes[plane], P));
-  }
-
-  std::optional<Region> clip_to_cone(Region r, const LineCone<K, n>& cone, const HVec<K, n>& P) const {
-    for (const auto& f : cone.facets()) {
-      auto parts = split(r, chart_covector(through_point<K, n>(f, P)));
-      if (!parts.positive) return std::nullopt;
-      r = std::move(*parts.positive);
-    }
-    return r;
+    return chart_.covector(through_point<K, n>(s_.planes[plane], P));
   }
 
   // The direction d of H_O with sigma_b beta(d) < 0 (a point at infinity):
@@ -242,7 +197,7 @@ class RegionQuery {
         std::array<double, n> t;
         for (std::size_t i = 0; i < n; ++i) t[i] = (v.iv[i].inf() + v.iv[i].sup()) / 2;
         c.push_back(t);
-        lifted.push_back(lift_point(t));
+        lifted.push_back(chart_.lift(t));
       }
       double twice = 0;
       for (std::size_t i = 0; i < c.size(); ++i) {
@@ -255,22 +210,6 @@ class RegionQuery {
     }
     out.fraction = a_volume_ > 0 ? out.volume / a_volume_ : 0;
     return out;
-  }
-
-  Point<n> lift_point(const std::array<double, n>& c) const {
-    const auto x = full(c);
-    Point<n> q;
-    for (std::size_t i = 0; i < n; ++i) q[i] = x[i] / x[n];
-    return q;
-  }
-
-  std::array<double, n + 1> full(const std::array<double, n>& c) const {
-    std::array<double, n + 1> x{};
-    double dot = 0;
-    for (std::size_t k = 0, j = 0; k <= n; ++k)
-      if (k != drop_) dot += alpha_[k] * (x[k] = c[j++]);
-    x[drop_] = -dot / alpha_[drop_];
-    return x;
   }
 
   // Vertex order: for n = 3 the cycle of the polygon's edges (renderers
@@ -298,7 +237,7 @@ class RegionQuery {
 
   std::vector<Point<n>> lift(const Region& r) const {
     std::vector<Point<n>> out;
-    for (std::size_t i : vertex_order(r)) out.push_back(lift_point(rounded<K, n>(r.vertex(i), canonical_)));
+    for (std::size_t i : vertex_order(r)) out.push_back(chart_.lift(rounded<K, n>(r.vertex(i), canonical_)));
     return out;
   }
 
@@ -315,9 +254,7 @@ class RegionQuery {
 
   const VisibilityStructure<K, n>& s_;
   bool canonical_ = false;
-  std::size_t drop_ = 0;
-  int sign_ = 1;
-  std::array<double, n + 1> alpha_{};
+  FaceChart<K, n> chart_;
   std::vector<Region> roots_;
   double a_volume_ = 0;
   std::optional<HVec<K, n>> centroid_;

@@ -45,7 +45,9 @@
 #include <vector>
 
 #include "nvis/visibility/admit.hpp"
+#include "nvis/visibility/blocker_point.hpp"
 #include "nvis/visibility/build.hpp"
+#include "nvis/visibility/face_chart.hpp"
 #include "nvis/visibility/witness.hpp"
 
 namespace nvis {
@@ -94,22 +96,6 @@ Point<n> face_sample(const std::vector<Point<n>>& v, std::uint64_t stream, std::
 template <std::size_t n>
 Point<n> centroid(const std::vector<Point<n>>& v) {
   return face_sample<n>(v, 0, 0);
-}
-
-// Where the line through p and q meets the hyperplane h, in doubles:
-// h(p) q - h(q) p.
-template <std::size_t n>
-std::optional<Point<n>> meet_in_doubles(const Point<n>& p, const Point<n>& q,
-                                        const std::array<double, n + 1>& h) {
-  const HPoint<n> hp = homogeneous<n>(p), hq = homogeneous<n>(q);
-  double dp = 0, dq = 0;
-  for (std::size_t i = 0; i <= n; ++i) {
-    dp += h[i] * hp[i];
-    dq += h[i] * hq[i];
-  }
-  std::array<double, n + 1> x;
-  for (std::size_t i = 0; i <= n; ++i) x[i] = dp * hq[i] - dq * hp[i];
-  return affine<n>(x);
 }
 
 enum class Blocks { No, Yes, Unsure };
@@ -178,6 +164,31 @@ std::vector<std::uint32_t> aim_targets(const std::vector<std::vector<AdmittedBlo
   return out;
 }
 
+// Occluded candidates aimed exactly: for each of the first `most` admitted
+// blockers of each piece, a point o strictly inside O' and conv(A u B)
+// (blocker_point.hpp), and from the piece's part of A the exact region of
+// points x whose line x ^ o lies in the piece's minimal polytope
+// (FaceChart::clip_to_cone); the line from its centroid through o to H_B.
+template <class K, std::size_t n>
+void aim_exactly(const VisibilityStructure<K, n>& s,
+                 const std::vector<std::vector<AdmittedBlocker<K, n>>>& blockers, std::size_t most,
+                 SampledWitnesses<n>& w) {
+  const FaceChart<K, n> chart(s.shaft.ha);
+  const auto hb = rounded<K, n + 1>(s.shaft.hb, true);
+  for (std::size_t p = 0; p < s.shaft.pieces.size() && !w.occluded; ++p) {
+    const auto& piece = s.shaft.pieces[p];
+    const auto root = chart.hull(piece.a);
+    for (std::size_t k = 0; k < blockers[p].size() && k < most && !w.occluded; ++k) {
+      const auto o = blocking_point<K, n>(s.shaft, piece, s.occluders[blockers[p][k].occluder]);
+      if (!o) continue;
+      const auto r = chart.clip_to_cone(root, piece.cone, point_vec<K, n>(*o));
+      const auto a = r ? chart.centroid(*r) : std::nullopt;
+      const auto b = a ? meet_in_doubles<n>(*a, *o, hb) : std::nullopt;
+      if (b) try_line<K, n>(s.shaft, blockers, *a, *b, w);
+    }
+  }
+}
+
 }  // namespace detail
 
 // The pre-pass on a structure from visibility_input, whose pieces' admitted
@@ -207,6 +218,7 @@ SampledWitnesses<n> sampled_witnesses(const VisibilityStructure<K, n>& s,
                              detail::face_sample<n>(bv, 2, pair), w);
     ++pair;
   }
+  if (!w.occluded) detail::aim_exactly<K, n>(s, blockers, budget.aim_targets, w);
   return w;
 }
 

@@ -71,6 +71,17 @@ Reality reality(const LineCone<K, n>& c, const Shaft<K, n>& shaft, const ShaftPi
   return p == Reality::Unreal && q == Reality::Unreal ? Reality::Unreal : Reality::Undecided;
 }
 
+// An occluded witness aimed through the blockers (sampled.hpp), for when
+// every occluded leaf is too thin for the cell witnesses.
+template <class K, std::size_t n>
+std::optional<Segment<n>> aimed_occluded_witness(const VisibilityStructure<K, n>& s) {
+  BuildStats stats;
+  const auto blockers = admitted_per_piece<K, n>(s, stats);
+  SampledWitnesses<n> w;
+  for (const auto& piece : blockers) aim_exactly<K, n>(s, blockers, piece.size(), w);
+  return w.occluded;
+}
+
 }  // namespace detail
 
 // Requires the leaf cells (kept by the builder, or rebuild_cells()).
@@ -92,6 +103,7 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
           undecided[l] = true;
         }
       });
+  if (!found[1] && undecided[1]) found[1] = detail::aimed_occluded_witness<K, n>(s);
   for (int l = 0; l < 2; ++l)
     if (!found[l] && undecided[l])
       throw Error("visibility.undecided",

@@ -43,7 +43,8 @@ std::array<double, D> unit(std::array<double, D> v) {
 
 // meet_point in doubles: x_j = sum_i w_i L_ij, L antisymmetric.
 template <std::size_t n>
-std::array<double, n + 1> meet_point_d(const std::array<double, line_space_dim<n>>& l, const std::array<double, n + 1>& w) {
+std::array<double, n + 1> meet_point_d(const std::array<double, line_space_dim<n>>& l,
+                                       const std::array<double, n + 1>& w) {
   std::array<double, n + 1> x{};
   std::size_t k = 0;
   for (std::size_t i = 0; i <= n; ++i)
@@ -61,6 +62,22 @@ std::optional<Point<n>> affine(const std::array<double, n + 1>& x) {
   for (std::size_t i = 0; i < n; ++i) p[i] = x[i] / x[n];
   if (!is_finite<n>(p)) return std::nullopt;
   return p;
+}
+
+// Where the line through p and q meets the hyperplane h, in doubles:
+// h(p) q - h(q) p.
+template <std::size_t n>
+std::optional<Point<n>> meet_in_doubles(const Point<n>& p, const Point<n>& q,
+                                        const std::array<double, n + 1>& h) {
+  const HPoint<n> hp = homogeneous<n>(p), hq = homogeneous<n>(q);
+  double dp = 0, dq = 0;
+  for (std::size_t i = 0; i <= n; ++i) {
+    dp += h[i] * hp[i];
+    dq += h[i] * hq[i];
+  }
+  std::array<double, n + 1> x;
+  for (std::size_t i = 0; i <= n; ++i) x[i] = dp * hq[i] - dq * hp[i];
+  return affine<n>(x);
 }
 
 template <class K, std::size_t n>
@@ -85,7 +102,8 @@ std::vector<std::array<double, line_space_dim<n>>> witness_candidates(const Line
 }  // namespace detail
 
 template <class K, std::size_t n>
-std::optional<Segment<n>> witness_line(const LineCone<K, n>& cell, const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece) {
+std::optional<Segment<n>> witness_line(const LineCone<K, n>& cell, const Shaft<K, n>& shaft,
+                                       const ShaftPiece<K, n>& piece) {
   auto ha = rounded<K, n + 1>(shaft.ha, true), hb = rounded<K, n + 1>(shaft.hb, true);
   for (auto& x : ha) x *= -piece.sigma_a;
   for (auto& x : hb) x *= piece.sigma_b;
@@ -93,7 +111,8 @@ std::optional<Segment<n>> witness_line(const LineCone<K, n>& cell, const Shaft<K
     const auto a = detail::affine<n>(detail::meet_point_d<n>(c, ha));
     const auto b = detail::affine<n>(detail::meet_point_d<n>(c, hb));
     if (!a || !b || *a == *b) continue;
-    if (cell.contains_strictly(line_vec<K, n>(homogeneous<n>(*a), homogeneous<n>(*b)))) return Segment<n>{*a, *b};
+    if (cell.contains_strictly(line_vec<K, n>(homogeneous<n>(*a), homogeneous<n>(*b))))
+      return Segment<n>{*a, *b};
   }
   return std::nullopt;
 }
