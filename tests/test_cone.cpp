@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "error_rule.hpp"
 #include "nvis/geometry/line_space.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/lattice.hpp"
@@ -71,19 +72,7 @@ TEST_CASE("hull of a square cone") {
   CHECK(r.f_vector == std::vector<std::size_t>{4, 4});
 }
 
-namespace {
-
-template <class F>
-std::string rule_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.rule();
-  }
-  return "no error";
-}
-
-}  // namespace
+using nvis_test::rule_of;
 
 // Regression: edges() and the split size their bit rows by the facet count,
 // so a cone built by hand with an incidence past its facets wrote out of

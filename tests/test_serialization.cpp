@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 
+#include "error_rule.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/region.hpp"
 #include "nvis/visibility/serialize.hpp"
@@ -23,15 +24,7 @@ VisibilityStructure<Filtered, 3> scene() {
   return build_visibility<Filtered, 3>(A, B, occ);
 }
 
-template <class F>
-std::string rule_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.rule();
-  }
-  return "no error";
-}
+using nvis_test::rule_of;
 
 // Re-seal a modified file with a valid checksum.
 std::string resealed(std::string data) {
