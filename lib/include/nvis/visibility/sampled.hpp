@@ -34,10 +34,12 @@
 // and Exact test the same lines, decide them identically (exact signs) and
 // print the same witnesses. They are: pairs of points of A and B (the
 // centroids, then fixed pseudo-random barycentres), which find visible
-// lines; and lines from points of A through an occluder's vertex centroid
-// to H_B, for the biggest blockers first, which find occluded ones. When
-// they do not find both, the caller builds the BSP (visibility.hpp), which
-// alone can prove `none` or `full`.
+// lines; lines from points of A through an occluder's vertex centroid to
+// H_B, for the biggest blockers first, which find occluded ones; and, if
+// those find none, one line per such blocker aimed exactly through a point
+// of O' inside conv(A u B) (aim_exactly), for an occluder that only grazes
+// the shaft. When they do not find both, the caller builds the BSP
+// (visibility.hpp), which alone can prove `none` or `full`.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -5,9 +5,11 @@
 // strictly inside it (witness.hpp). A label is absent from the answer when
 // every leaf of that label is proven to hold no real line: by the quadric
 // test (grassmann.hpp), on the leaf or on the parts of a few bisections of
-// it. A leaf that neither test settles makes the query fail with
-// visibility.undecided rather than guess (docs/visibility.md). From scratch,
-// a sampled pre-pass answers `partial` first when it can (sampled.hpp).
+// it. An occluded label still without a witness then gets the pre-pass's
+// exactly aimed lines (sampled.hpp). A leaf that none of these settles
+// makes the query fail with visibility.undecided rather than guess
+// (docs/visibility.md). From scratch, a sampled pre-pass answers `partial`
+// first when it can (sampled.hpp).
 #include <cstddef>
 #include <optional>
 #include <string_view>
