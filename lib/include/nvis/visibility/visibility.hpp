@@ -10,6 +10,7 @@
 // makes the query fail with visibility.undecided rather than guess
 // (docs/visibility.md). From scratch, a sampled pre-pass answers `partial`
 // first when it can (sampled.hpp).
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string_view>
@@ -79,8 +80,10 @@ template <class K, std::size_t n>
 std::optional<Segment<n>> aimed_occluded_witness(const VisibilityStructure<K, n>& s) {
   BuildStats stats;
   const auto blockers = admitted_per_piece<K, n>(s, stats);
+  std::size_t most = 0;
+  for (const auto& piece : blockers) most = std::max(most, piece.size());
   SampledWitnesses<n> w;
-  for (const auto& piece : blockers) aim_exactly<K, n>(s, blockers, piece.size(), w);
+  aim_exactly<K, n>(s, blockers, most, w);
   return w.occluded;
 }
 
