@@ -256,3 +256,23 @@ TEST_CASE("an occluder that only grazes the shaft is proven to block, in n = 3 a
   CHECK(t4.answered == 1);
   CHECK(t4.undecided == 0);
 }
+
+// The aimed candidates on a shaft of several pieces: B's plane cuts A and
+// A's plane cuts B (Sect. 4.3.5's interior configuration: the faces are
+// split into regular and boundary pairs, each with its own side signs),
+// with a small occluder and a wide one that only grazes the region between
+// the faces.
+TEST_CASE("aimed occluded witnesses on a shaft whose faces cut each other's planes") {
+  const Pts<3> A{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  const Pts<3> B{{0, 0, 1}, {1, 0, 1}, {1, 1, -0.5}, {0, 1, -0.5}};
+  const Pts<3> small{{0.4, 0.1, 0.4}, {0.6, 0.1, 0.45}, {0.5, 0.3, 0.5}};
+  const Pts<3> graze{{0.999, 0.2, 0.3}, {1.5, 0.1, 0.3}, {1.5, 0.3, 0.35}};
+  const std::size_t pieces = build_visibility<Filtered, 3>(A, B, {}).shaft.pieces.size();
+  CHECK(pieces > 1);  // the aims meet several pieces and their side signs
+  for (const auto& occ : {small, graze}) {
+    Tally t;
+    check_scene<Filtered, 3>({A, B, {occ}}, t);
+    CHECK(t.scenes == 1);
+    CHECK(t.undecided == 0);
+  }
+}
