@@ -1,7 +1,7 @@
 #pragma once
 // An affine chart of a face's hyperplane H_alpha: the coordinates of
-// R^(n+1) but one, x_m, which alpha(x) = 0 fixes (m is alpha's largest
-// coordinate, so the chart is well conditioned). A point x of H_alpha maps
+// R^(n+1) but one, x_m, which alpha(x) = 0 fixes (m is the largest of
+// alpha's exactly nonzero coordinates, so the chart is well conditioned). A point x of H_alpha maps
 // to x without x_m; a covector u of R^(n+1) maps to its restriction to
 // H_alpha, sign(alpha_m) (alpha_m u_k - u_m alpha_k), whose sign on a
 // point of H_alpha is the sign of u there. Polytopes of the face (the part
