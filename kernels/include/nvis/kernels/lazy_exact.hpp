@@ -16,16 +16,17 @@
 // allocated only once made: most vertices of a Filtered split never need
 // either, and holding them inline (15 mpz_init/clear and 720 bytes per
 // vertex at n = 5) was, with two smaller costs, half of that split
-// (docs/benchmarks.md, "Lazy edges").
+// (docs/benchmarks.md, "Lazy edges"). Both are made once by Once (once.hpp),
+// not std::call_once, whose system call per first run was a fifth of the
+// n = 3 split.
 #include <array>
-#include <atomic>
 #include <functional>
 #include <memory>
-#include <mutex>
 
 #include "nvis/kernels/exact_enclosure.hpp"
 #include "nvis/kernels/exact_vector.hpp"
 #include "nvis/kernels/null_vector.hpp"
+#include "nvis/kernels/once.hpp"
 #include "nvis/kernels/support.hpp"
 
 namespace nvis {
@@ -36,43 +37,40 @@ class LazyExact {
   using Parent = std::shared_ptr<const LazyExact>;
 
   explicit LazyExact(std::function<ExactVector<D>()> recipe) : recipe_(std::move(recipe)) {}
-  explicit LazyExact(ExactVector<D> value) : value_(make_value(std::move(value))), ready_(true) {}
+  explicit LazyExact(ExactVector<D> value) : evaluated_(true), value_(make_value(std::move(value))) {}
   // combine(h, r1, r2) = (h.r1) r2 - (h.r2) r1, on the ray described by `support` (may be empty).
   LazyExact(Parent h, Parent r1, Parent r2, Support<D> support)
       : parents_{std::move(h), std::move(r1), std::move(r2)}, support_(std::move(support)) {}
 
   const ExactVector<D>& get() const {
-    if (!ready_) std::call_once(once_, [this] { evaluate(); });
+    evaluated_.run([this] { evaluate(); });
     return value_->exact;
   }
 
-  bool evaluated() const { return ready_; }
+  bool evaluated() const { return evaluated_.done(); }
 
   // The tight enclosure of the exact value; only once evaluated().
   const std::array<Interval, D>& tight() const { return value_->tight; }
 
   // The enclosure re-derived from the support; only once sharpened().
-  bool sharpened() const { return sharp_state_ == State::Sharp; }
+  bool sharpened() const { return sharpened_.done() && sharp_; }
   const std::array<Interval, D>& sharp() const { return *sharp_; }
 
   // Re-derive the enclosure from the support, once; true when this call
   // made one (so a sign worth retrying).
   bool sharpen() const {
-    if (!support_ || sharp_state_ != State::Untried) return false;
+    if (!support_ || sharpened_.done()) return false;
     bool made = false;
-    std::call_once(sharp_once_, [this, &made] {
+    sharpened_.run([this, &made] {
       if (const auto x = null_vector<D>(support_)) {
         sharp_ = std::make_unique<const std::array<Interval, D>>(*x);
         made = true;
       }
-      sharp_state_ = made ? State::Sharp : State::Failed;
     });
     return made;
   }
 
  private:
-  enum class State { Untried, Sharp, Failed };
-
   struct Value {
     ExactVector<D> exact;
     std::array<Interval, D> tight;
@@ -88,17 +86,15 @@ class LazyExact {
         recipe_ ? recipe_() : exact_combine<D>(parents_[0]->get(), parents_[1]->get(), parents_[2]->get()));
     recipe_ = nullptr;
     for (auto& p : parents_) p.reset();
-    ready_ = true;
   }
 
-  mutable std::once_flag once_, sharp_once_;
+  // value_ made; sharp_ tried (null when the support gave none).
+  Once evaluated_, sharpened_;
   mutable std::function<ExactVector<D>()> recipe_;
   mutable std::array<Parent, 3> parents_;
   Support<D> support_;
   mutable std::unique_ptr<const Value> value_;
   mutable std::unique_ptr<const std::array<Interval, D>> sharp_;
-  mutable std::atomic<bool> ready_{false};
-  mutable std::atomic<State> sharp_state_{State::Untried};
 };
 
 }  // namespace nvis
