@@ -2,9 +2,8 @@
 // read from several threads at once (the renderer's tiles share one
 // structure), so its exact value and its re-derived enclosure must be made
 // exactly once, seen whole by every reader, and remade after a throw.
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -78,10 +77,12 @@ TEST_CASE("a Filtered chain read from racing threads gives every thread Exact's 
   const std::array<double, 3> h{1, -2, 3}, g{-1, 1, 1}, a{3, 1, 1}, b{-1, 2, 1}, c{1, 1, -4};
   const auto e = [](std::array<double, 3> x) { return vec<Exact>(x); };
   const auto f = [](std::array<double, 3> x) { return vec<Filtered>(x); };
-  const auto want = Exact::combine<3>(e(h), Exact::combine<3>(e(g), Exact::combine<3>(e(h), e(a), e(b)), e(c)), e(a));
+  const auto want =
+      Exact::combine<3>(e(h), Exact::combine<3>(e(g), Exact::combine<3>(e(h), e(a), e(b)), e(c)), e(a));
   for (int round = 0; round < 20; ++round) {
     const auto fh = f(h), fa = f(a);
-    const auto z = Filtered::combine<3>(fh, Filtered::combine<3>(f(g), Filtered::combine<3>(fh, fa, f(b)), f(c)), fa);
+    const auto z =
+        Filtered::combine<3>(fh, Filtered::combine<3>(f(g), Filtered::combine<3>(fh, fa, f(b)), f(c)), fa);
     std::vector<ExactVector<3>> got(threads);
     race([&](int t) { got[static_cast<std::size_t>(t)] = z.exact(); });
     for (const auto& x : got) REQUIRE(x == want);

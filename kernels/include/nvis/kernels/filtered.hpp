@@ -23,6 +23,7 @@
 #include <optional>
 #include <span>
 #include <tuple>
+#include <vector>
 
 #include "nvis/kernels/exact.hpp"
 #include "nvis/kernels/interval.hpp"
@@ -180,24 +181,37 @@ struct Filtered {
 
   template <std::size_t D>
   static Vec<D> combine(const Vec<D>& h, const Vec<D>& r1, const Vec<D>& r2) {
-    return combine<D>(h, r1, r2, Support<D>{});
-  }
-
-  // The same, told the hyperplanes the new ray lies on: when a later sign is
-  // unsure, its enclosure is re-derived from them (null_vector.hpp).
-  template <std::size_t D>
-  static Vec<D> combine(const Vec<D>& h, const Vec<D>& r1, const Vec<D>& r2, Support<D> support) {
     Vec<D> out;
     {
       RoundingGuard guard;
-      const auto &hi = h.best(), &a = r1.best(), &b = r2.best();
-      const Interval c1 = dot_iv<D>(hi, a);
-      const Interval c2 = dot_iv<D>(hi, b);
-      std::array<Interval, D> w;
-      for (std::size_t i = 0; i < D; ++i) w[i] = c1 * b[i] - c2 * a[i];
-      out.iv = normalized<D>(w);
+      out.iv = combined_iv<D>(h, r1, r2);
     }
-    out.ex = std::make_shared<const LazyExact<D>>(h.ex, r1.ex, r2.ex, std::move(support));
+    out.ex = std::make_shared<const LazyExact<D>>(h.ex, r1.ex, r2.ex, Support<D>{});
+    return out;
+  }
+
+  // combine(h, r1, r2) for every c < count, where ends(c) gives the pair
+  // (r1, r2), each told row c of `table`: the hyperplanes it lies on, from
+  // which a later unsure sign re-derives its enclosure (null_vector.hpp).
+  // These are a split's cut vertices: made under one rounding-mode switch,
+  // their nodes in one allocation (LazyExactBlock, lazy_exact.hpp).
+  template <std::size_t D, class Ends>
+  static std::vector<Vec<D>> combine_all(const Vec<D>& h, std::size_t count, Ends&& ends,
+                                         const std::shared_ptr<const SupportTable<D>>& table) {
+    std::vector<Vec<D>> out(count);
+    {
+      RoundingGuard guard;
+      for (std::size_t c = 0; c < count; ++c) {
+        const auto& [r1, r2] = ends(c);
+        out[c].iv = combined_iv<D>(h, r1, r2);
+      }
+    }
+    const auto block = std::make_shared<LazyExactBlock<D>>(count);
+    for (std::size_t c = 0; c < count; ++c) {
+      const auto& [r1, r2] = ends(c);
+      const Support<D> support{table, static_cast<std::uint32_t>(c)};
+      out[c].ex = std::shared_ptr<const LazyExact<D>>(block, block->emplace(h.ex, r1.ex, r2.ex, support));
+    }
     return out;
   }
 
@@ -283,6 +297,24 @@ struct Filtered {
     if (!s.certain) return std::nullopt;
     ++filter_stats().interval_hits;
     return s.sign;
+  }
+
+  // The enclosure of (h.r1) r2 - (h.r2) r1, rescaled; under a RoundingGuard.
+  template <std::size_t D>
+  static std::array<Interval, D> combined_iv(const Vec<D>& h, const Vec<D>& r1, const Vec<D>& r2) {
+    const auto &hi = h.best(), &a = r1.best(), &b = r2.best();
+    const Interval c1 = dot_iv<D>(hi, a);
+    const Interval c2 = dot_iv<D>(hi, b);
+    std::array<Interval, D> w;
+    // A cut edge's ends are on opposite sides of h, and the intervals
+    // usually know it: then both products take the cheap form.
+    if (c1.inf() > 0 && c2.sup() < 0 && std::isfinite(c1.sup()) && std::isfinite(c2.inf())) {
+      const Interval m2 = -c2;
+      for (std::size_t i = 0; i < D; ++i) w[i] = times_positive(c1, b[i]) + times_positive(m2, a[i]);
+    } else {
+      for (std::size_t i = 0; i < D; ++i) w[i] = c1 * b[i] - c2 * a[i];
+    }
+    return normalized<D>(w);
   }
 
   template <std::size_t D>

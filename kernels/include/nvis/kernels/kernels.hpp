@@ -9,8 +9,9 @@
 //   K::sign_dot(a, b)           sign of the inner product
 //   K::sign_dots<D>(h, vs, out) sign_dot(h, v) for each v of a span
 //   K::combine(h, r1, r2)       (h.r1) r2 - (h.r2) r1: where h cuts r1 r2
-//   K::combine<D>(h, r1, r2, support), only when uses_support<K>: the same,
-//                               told the hyperplanes the result lies on
+//   K::combine_all<D>(h, count, ends, table), only when uses_support<K>:
+//                               combine(h, ends(c)) for every c, each told
+//                               row c of table, the hyperplanes it lies on
 //                               (support.hpp)
 //   K::add, K::negate, K::approx
 // Double and Mpfr<bits> may be wrong; Filtered and Exact never are, and

@@ -22,6 +22,8 @@
 #include <array>
 #include <functional>
 #include <memory>
+#include <new>
+#include <utility>
 
 #include "nvis/kernels/exact_enclosure.hpp"
 #include "nvis/kernels/exact_vector.hpp"
@@ -95,6 +97,38 @@ class LazyExact {
   Support<D> support_;
   mutable std::unique_ptr<const Value> value_;
   mutable std::unique_ptr<const std::array<Interval, D>> sharp_;
+};
+
+// The nodes of one split's cut vertices in one allocation: a split makes
+// up to p (N - p) of them at once (docs/polytopes.md), and a heap node each
+// (144 bytes, past glibc's fast bins) was a share of the allocator's 17 %
+// of the n = 3 Filtered split (docs/benchmarks.md, "Once, not
+// std::call_once"). Each vertex holds the block through an aliasing
+// shared_ptr, so the block lives while any of its vertices does; the cut
+// vertices lie on h, in both parts of the split, so they mostly die
+// together.
+template <std::size_t D>
+class LazyExactBlock {
+ public:
+  explicit LazyExactBlock(std::size_t capacity) : nodes_(alloc().allocate(capacity)), capacity_(capacity) {}
+  LazyExactBlock(const LazyExactBlock&) = delete;
+  LazyExactBlock& operator=(const LazyExactBlock&) = delete;
+  ~LazyExactBlock() {
+    for (std::size_t i = 0; i < size_; ++i) nodes_[i].~LazyExact<D>();
+    alloc().deallocate(nodes_, capacity_);
+  }
+
+  // A node made in place; at most `capacity` of them.
+  template <class... Args>
+  const LazyExact<D>* emplace(Args&&... args) {
+    return ::new (static_cast<void*>(nodes_ + size_++)) LazyExact<D>(std::forward<Args>(args)...);
+  }
+
+ private:
+  static std::allocator<LazyExact<D>> alloc() { return {}; }
+
+  LazyExact<D>* nodes_;
+  std::size_t capacity_, size_ = 0;
 };
 
 }  // namespace nvis

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "nvis/kernels/sign.hpp"
@@ -211,23 +212,24 @@ std::shared_ptr<const SupportTable<D>> support_table(const Cone<D, K>& cone,
   return t;
 }
 
-// The new vertex of every cut edge, told its support when the kernel uses
-// one.
+// The new vertex of every cut edge; all at once, told their supports,
+// when the kernel uses supports.
 template <std::size_t D, class K>
 std::vector<typename K::template Vec<D>> cut_vertices(const Cone<D, K>& cone,
                                                       const typename K::template Vec<D>& h,
                                                       const std::vector<Edge>& cut_edge) {
-  std::vector<typename K::template Vec<D>> out;
-  out.reserve(cut_edge.size());
   if constexpr (uses_support<K>) {
-    const auto table = support_table<D, K>(cone, h, cut_edge);
-    for (std::size_t c = 0; c < cut_edge.size(); ++c)
-      out.push_back(K::template combine<D>(h, cone.vertex(cut_edge[c][0]), cone.vertex(cut_edge[c][1]),
-                                           Support<D>{table, static_cast<std::uint32_t>(c)}));
+    using Vec = typename K::template Vec<D>;
+    const auto ends = [&](std::size_t c) {
+      return std::pair<const Vec&, const Vec&>(cone.vertex(cut_edge[c][0]), cone.vertex(cut_edge[c][1]));
+    };
+    return K::template combine_all<D>(h, cut_edge.size(), ends, support_table<D, K>(cone, h, cut_edge));
   } else {
+    std::vector<typename K::template Vec<D>> out;
+    out.reserve(cut_edge.size());
     for (const Edge& e : cut_edge) out.push_back(K::combine(h, cone.vertex(e[0]), cone.vertex(e[1])));
+    return out;
   }
-  return out;
 }
 
 }  // namespace detail
