@@ -50,8 +50,8 @@ foreach(src IN LISTS NVIS_TEST_SOURCES)
   if(name STREQUAL "test_polytope_query")
     target_link_libraries(${name} PRIVATE nvis_query)
   endif()
-  # The pre-pass test shares the fuzz harness's exact witness judge.
-  if(name STREQUAL "test_visibility_sampled")
+  # The pre-pass and witness tests share the fuzz harness's exact witness judge.
+  if(name MATCHES "^test_(visibility_sampled|witness_frames)$")
     target_link_libraries(${name} PRIVATE nvis_fuzz_checks)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

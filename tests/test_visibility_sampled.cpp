@@ -9,39 +9,21 @@
 #include <utility>
 
 #include "generators/inputs.hpp"
+#include "judged_scene.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/visibility.hpp"
-#include "nvis_fuzz/judge_witness.hpp"
-#include "test_visibility_scenes.hpp"
 
 using namespace nvis;
+using vis_test::judge_line;
 using vis_test::Pts;
+using vis_test::same;
+using vis_test::Scene;
 
 namespace {
-
-template <std::size_t n>
-struct Scene {
-  Pts<n> a, b;
-  std::vector<Pts<n>> occ;
-};
 
 template <class K, std::size_t n>
 SampledWitnesses<n> pre_pass(const Scene<n>& sc) {
   return sampled_witnesses<K, n>(sc.a, sc.b, sc.occ);
-}
-
-// The exact judge of the line through w.a and w.b (nvis_fuzz/judge_witness.hpp):
-// 0 visible, 1 occluded, -1 neither.
-template <std::size_t n>
-int judge_line(const Segment<n>& w, const Scene<n>& sc) {
-  std::vector<Face<n>> occ;
-  for (const auto& pts : sc.occ) occ.push_back(make_face<Exact, n>(pts));
-  return nvis::fuzz::judge_witness<n>(w, make_face<Exact, n>(sc.a), make_face<Exact, n>(sc.b), occ);
-}
-
-template <std::size_t n>
-bool same(const std::optional<Segment<n>>& x, const std::optional<Segment<n>>& y) {
-  return x.has_value() == y.has_value() && (!x || (x->a == y->a && x->b == y->b));
 }
 
 // A simplex of n points around c (radius r), or its vertices snapped to

@@ -117,11 +117,14 @@ Basis<n> occluder_basis(Source& src, const Pool<n>& pool, std::size_t kind, cons
 // the last draw is kept either way (the error paths are compared too).
 inline constexpr int kFaceTries = 4;
 
-// The witnesses of `visibility` are computed in doubles, which fail at the
-// extreme magnitudes of the pool's frames (2^-1000 .. 2^960, mixed per
-// axis): there most queries end in visibility.undecided (docs/fuzzing.md).
-// So three scenes in four take the frame with its exponents clamped to
-// [-60, 60] (power-of-two scalings, so still exact), and one keeps it.
+// The witnesses of `visibility` were computed in doubles only, which failed
+// at the extreme magnitudes of the pool's frames (2^-1000 .. 2^960, mixed
+// per axis): there most queries ended in visibility.undecided. Three scenes
+// in four take the frame with its exponents clamped to [-60, 60]
+// (power-of-two scalings, so still exact), and one keeps it; the exact
+// witness candidates (exact_witness.hpp) now decide both kinds
+// (docs/fuzzing.md), and the mix is kept so that a seed's scenes stay the
+// same.
 template <std::size_t n>
 Pool<n> scene_pool(Source& src, const Pool<n>& pool) {
   Pool<n> p = pool;

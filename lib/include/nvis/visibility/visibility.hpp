@@ -2,10 +2,11 @@
 // visibility(A, B, occluders): none, partial or full in the measure sense of
 // PROTOCOL.md, exactly, with witnesses. A leaf counts only if it holds real
 // lines in a set of positive measure; that is proven by a witness line
-// strictly inside it (witness.hpp). A label is absent from the answer when
-// every leaf of that label is proven to hold no real line: by the quadric
-// test (grassmann.hpp), on the leaf or on the parts of a few bisections of
-// it. An occluded label still without a witness then gets the pre-pass's
+// strictly inside it (witness.hpp: double candidates; for a certified kernel,
+// on a leaf nothing else settles, exact ones). A label is absent from the
+// answer when every leaf of that label is proven to hold no real line: by
+// the quadric test (grassmann.hpp), on the leaf or on the parts of a few
+// bisections of it. An occluded label still without a witness then gets the pre-pass's
 // exactly aimed lines (sampled.hpp). A leaf that none of these settles
 // makes the query fail with visibility.undecided rather than guess
 // (docs/visibility.md). From scratch, a sampled pre-pass answers `partial`
@@ -74,6 +75,18 @@ Reality reality(const LineCone<K, n>& c, const Shaft<K, n>& shaft, const ShaftPi
   return p == Reality::Unreal && q == Reality::Unreal ? Reality::Unreal : Reality::Undecided;
 }
 
+// For a certified kernel, a leaf the double candidates, the quadric test
+// and the bisections left undecided gets the exactly computed candidates
+// (witness.hpp, exact_witness_line). They come last because they cost the
+// most: tried on every leaf and part the doubles missed, they made the n = 5
+// pre-pass test six times slower.
+template <class K, std::size_t n>
+bool exact_witness(const LineCone<K, n>& cell, const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece,
+                   std::optional<Segment<n>>& witness) {
+  if constexpr (K::certified) witness = exact_witness_line<K, n>(cell, shaft, piece);
+  return witness.has_value();
+}
+
 // An occluded witness aimed through the blockers (sampled.hpp), for when
 // every occluded leaf is too thin for the cell witnesses.
 template <class K, std::size_t n>
@@ -105,7 +118,7 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
           found[l] = witness_line<K, n>(cell, s.shaft, piece);
         } else if (detail::reality<K, n>(cell, s.shaft, piece, refine_depth, found[l]) ==
                    detail::Reality::Undecided) {
-          undecided[l] = true;
+          undecided[l] = !detail::exact_witness<K, n>(cell, s.shaft, piece, found[l]);
         }
       });
   if (!found[1] && undecided[1]) found[1] = detail::aimed_occluded_witness<K, n>(s);

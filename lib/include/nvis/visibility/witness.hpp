@@ -13,13 +13,18 @@
 // piece's side signs the pair is (a, b) again, and for c near the
 // Grassmannian the line through the two points stays near c. The points are
 // computed and rounded in doubles; only the exact test of the rounded line
-// decides, so rounding can never make a witness wrong.
+// decides, so rounding can never make a witness wrong. When every such
+// candidate fails, a certified kernel can try them again computed exactly
+// (exact_witness_line, exact_witness.hpp): the doubles can lose the
+// coordinates that matter.
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <optional>
 #include <vector>
 
+#include "nvis/geometry/point.hpp"
+#include "nvis/visibility/exact_witness.hpp"
 #include "nvis/visibility/line_maps.hpp"
 #include "nvis/visibility/shaft.hpp"
 
@@ -99,6 +104,16 @@ std::vector<std::array<double, line_space_dim<n>>> witness_candidates(const Line
   return out;
 }
 
+// Is the line through a and b (when both exist and differ) strictly inside
+// the cell?
+template <class K, std::size_t n>
+std::optional<Segment<n>> accepted(const LineCone<K, n>& cell, const std::optional<Point<n>>& a,
+                                   const std::optional<Point<n>>& b) {
+  if (!a || !b || *a == *b) return std::nullopt;
+  if (!cell.contains_strictly(line_vec<K, n>(homogeneous<n>(*a), homogeneous<n>(*b)))) return std::nullopt;
+  return Segment<n>{*a, *b};
+}
+
 }  // namespace detail
 
 template <class K, std::size_t n>
@@ -107,13 +122,34 @@ std::optional<Segment<n>> witness_line(const LineCone<K, n>& cell, const Shaft<K
   auto ha = rounded<K, n + 1>(shaft.ha, true), hb = rounded<K, n + 1>(shaft.hb, true);
   for (auto& x : ha) x *= -piece.sigma_a;
   for (auto& x : hb) x *= piece.sigma_b;
-  for (const auto& c : detail::witness_candidates<K, n>(cell)) {
-    const auto a = detail::affine<n>(detail::meet_point_d<n>(c, ha));
-    const auto b = detail::affine<n>(detail::meet_point_d<n>(c, hb));
-    if (!a || !b || *a == *b) continue;
-    if (cell.contains_strictly(line_vec<K, n>(homogeneous<n>(*a), homogeneous<n>(*b))))
-      return Segment<n>{*a, *b};
-  }
+  for (const auto& c : detail::witness_candidates<K, n>(cell))
+    if (auto w = detail::accepted<K, n>(cell, detail::affine<n>(detail::meet_point_d<n>(c, ha)),
+                                        detail::affine<n>(detail::meet_point_d<n>(c, hb))))
+      return w;
+  return std::nullopt;
+}
+
+// The same from exactly computed candidates (exact_witness.hpp), for a
+// certified kernel once witness_line has failed: dearer (exact vertices,
+// exact meets), so it is tried after the cheaper proof that the cell holds
+// no real line (visibility.hpp, `reality`).
+// H_A and H_B are oriented as in witness_line.
+template <class K, std::size_t n>
+std::optional<Segment<n>> exact_witness_line(const LineCone<K, n>& cell, const Shaft<K, n>& shaft,
+                                             const ShaftPiece<K, n>& piece) {
+  static_assert(K::certified);
+  ExactVector<n + 1> ha = K::exact(shaft.ha), hb = K::exact(shaft.hb);
+  if (piece.sigma_a > 0)
+    for (auto& x : ha) x = -x;
+  if (piece.sigma_b < 0)
+    for (auto& x : hb) x = -x;
+  std::vector<ExactVector<line_space_dim<n>>> vertices;
+  for (const auto& x : cell.vertices()) vertices.push_back(K::exact(x));
+  const auto frame = detail::balance_frame<n>(shaft.A.vertices, shaft.B.vertices);
+  for (const auto& c : detail::exact_witness_candidates<n>(vertices, frame))
+    if (auto w = detail::accepted<K, n>(cell, detail::nearest_point<n>(meet_point<Exact, n>(c, ha)),
+                                        detail::nearest_point<n>(meet_point<Exact, n>(c, hb))))
+      return w;
   return std::nullopt;
 }
 

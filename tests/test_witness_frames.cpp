@@ -1,0 +1,84 @@
+// Scenes of nvis-fuzz (seed 1, --visibility only) that ended in
+// visibility.undecided: on frames far from the origin or scaled per axis,
+// the double witness candidates lost the coordinates that matter (a plane of
+// A rounded to the plane at infinity), so no candidate landed in a cell that
+// holds real lines. The exactly computed candidates (exact_witness.hpp)
+// decide them: with every build option, Filtered printing Exact's answer
+// and witnesses, and each witness passing the exact judge of
+// nvis_fuzz/judge_witness.hpp, which knows nothing of the line space.
+#include <catch2/catch.hpp>
+#include <string>
+#include <vector>
+
+#include "judged_scene.hpp"
+#include "nvis/kernels/kernels.hpp"
+#include "nvis/visibility/visibility.hpp"
+
+using namespace nvis;
+using vis_test::judge_line;
+using vis_test::Pts;
+using vis_test::same;
+using vis_test::Scene;
+
+namespace {
+
+// Decided under every build option, with the same verdict; Filtered and
+// Exact alike; witnesses judged.
+template <std::size_t n>
+Visibility decided_everywhere(const Scene<n>& sc) {
+  std::optional<Visibility> first;
+  for (int m = 0; m < 16; ++m) {
+    const BuildOptions o{(m & 1) != 0, (m & 2) != 0, (m & 4) != 0, (m & 8) != 0};
+    INFO("options: cull " << o.cull << " skip_uncut " << o.skip_uncut << " prune " << o.prune << " order "
+                          << o.order);
+    const auto e = visibility(build_visibility<Exact, n>(sc.a, sc.b, sc.occ, o));
+    const auto f = visibility(build_visibility<Filtered, n>(sc.a, sc.b, sc.occ, o));
+    CHECK(e.visibility == f.visibility);
+    CHECK(same<n>(e.visible, f.visible));
+    CHECK(same<n>(e.occluded, f.occluded));
+    if (e.visible) CHECK(judge_line<n>(*e.visible, sc) == 0);
+    if (e.occluded) CHECK(judge_line<n>(*e.occluded, sc) == 1);
+    if (!first) first = e.visibility;
+    CHECK(e.visibility == *first);
+  }
+  return *first;
+}
+
+}  // namespace
+
+TEST_CASE("witnesses on a frame near 2^66: H_A no longer rounds to the plane at infinity") {
+  // Case 23 (n = 2): A and B share their first point; B and O1 repeat points.
+  const Point<2> p{0x1.cp+62, -0x1p+61}, q{0x1.9cp+66, -0x1.32p+67}, r{0x1.84p+66, -0x1.7cp+65};
+  const Scene<2> sc{
+      {p, {0x1.6cp+66, 0x1.dp+65}},
+      {p, q, q, q},
+      {{p, r}, {{0x1p+62, 0x1.8p+61}, q, q, {0x1p+62, 0x1.8p+61}}, {r, {0x1.b8p+65, -0x1.36p+66}}}};
+  decided_everywhere<2>(sc);
+}
+
+TEST_CASE("witnesses on a frame scaled 2^-60 and 2^60 per axis") {
+  // Case 1 (n = 2): A and B share a point; O0 touches A, O1 lies on H_B.
+  const Point<2> p{-0x1.15acd1c8c5fp-16, -0x1.c3ecbd98303p+104},
+      q{-0x1.d4dafcc6b3cp-18, -0x1.f2b17bc7793p+104};
+  const Scene<2> sc{{p, {-0x1.456ap-43, -0x1.8d828p+77}},
+                    {p, q, q, q},
+                    {{p, {0x1.d19ap-46, 0x1.b0fcp+76}},
+                     {{-0x1.2b4c7b7b7bf8p-15, -0x1.666341399e3p+104}, q, q},
+                     {q, p},
+                     {q, p}}};
+  decided_everywhere<2>(sc);
+}
+
+TEST_CASE("witnesses of a 3-D scene without occluders on a frame of scales 2^20, 2^33, 2^54") {
+  // Case 3 (n = 3): no occluder, so every real line between A and B is
+  // visible and the answer is full; it was undecided.
+  const Point<3> a0{-0x1.cp+22, 0x1p+34, -0x1p+54},
+      b1{-0x1.c70835c237dep+67, -0x1.25406e6b3c43p+81, -0x1.0693439823bap+102};
+  const Scene<3> sc{{a0,
+                     {-0x1.c70835c237e6p+67, -0x1.25406e6b3c49p+81, -0x1.0693439823b4p+102},
+                     {-0x1.c70835c237d8p+67, -0x1.25406e6b3c4p+81, -0x1.0693439823bap+102},
+                     a0},
+                    {{0x1p+21, -0x1.8p+34, 0x0p+0}, b1, {0x1p+22, 0x1.8p+35, -0x1.4p+56}, b1},
+                    {}};
+  CHECK(decided_everywhere<3>(sc) == Visibility::Full);
+}
