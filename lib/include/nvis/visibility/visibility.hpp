@@ -79,11 +79,13 @@ Reality reality(const LineCone<K, n>& c, const Shaft<K, n>& shaft, const ShaftPi
 // and the bisections left undecided gets the exactly computed candidates
 // (witness.hpp, exact_witness_line). They come last because they cost the
 // most: tried on every leaf and part the doubles missed, they made the n = 5
-// pre-pass test six times slower.
+// pre-pass test six times slower. Only for n <= 3 so far: on an n = 4
+// nvis-fuzz scene of frame 2^-637 .. 2^976 (seed 1, case 10) they ran for
+// minutes where the query used to stop with visibility.undecided at once.
 template <class K, std::size_t n>
 bool exact_witness(const LineCone<K, n>& cell, const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece,
                    std::optional<Segment<n>>& witness) {
-  if constexpr (K::certified) witness = exact_witness_line<K, n>(cell, shaft, piece);
+  if constexpr (K::certified && n <= 3) witness = exact_witness_line<K, n>(cell, shaft, piece);
   return witness.has_value();
 }
 
