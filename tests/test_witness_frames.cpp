@@ -2,9 +2,10 @@
 // visibility.undecided: on frames far from the origin or scaled per axis,
 // the double witness candidates lost the coordinates that matter (a plane of
 // A rounded to the plane at infinity), so no candidate landed in a cell that
-// holds real lines. The exactly computed candidates (exact_witness.hpp)
-// decide them: with every build option, Filtered printing Exact's answer
-// and witnesses, and each witness passing the exact judge of
+// holds real lines. The exactly computed candidates (exact_witness.hpp),
+// and for a sliver the signs of the Pluecker form (grassmann.hpp), decide
+// them: with every build option, Filtered printing Exact's answer and
+// witnesses, and each witness passing the exact judge of
 // nvis_fuzz/judge_witness.hpp, which knows nothing of the line space.
 #include <catch2/catch.hpp>
 #include <string>
@@ -81,4 +82,26 @@ TEST_CASE("witnesses of a 3-D scene without occluders on a frame of scales 2^20,
                     {{0x1p+21, -0x1.8p+34, 0x0p+0}, b1, {0x1p+22, 0x1.8p+35, -0x1.4p+56}, b1},
                     {}};
   CHECK(decided_everywhere<3>(sc) == Visibility::Full);
+}
+
+TEST_CASE(
+    "an occluded sliver within 2^-60 of its cell's boundary is proven real by the Pluecker form's signs") {
+  // Case 35 (n = 3, seed 1): frame of scales 2^-958, 2^981, 2^991. The
+  // occluded leaves hold real lines only in slivers along the quadric that
+  // no candidate with double end points lands in; they were undecided.
+  // Vertex segments on which the Pluecker form takes both signs prove them
+  // real (grassmann.hpp, meets_grassmannian), so the answer is partial,
+  // with or without an occluded witness, under every build option.
+  const Point<3> a0{0x1.7413c2cp-958, 0x1.2b1c66f8p+981, 0x1.eb858578p+991},
+      a1{0x1.8p-985, -0x1p+953, 0x0p+0}, a2{0x1.d0538a9p-958, -0x1.a58f72p+978, -0x1.c1d31bap+989},
+      o1{-0x1.ea8p-978, 0x1.9b2p+962, 0x1.859p+974};
+  const Scene<3> sc{{a0, a1, a2, a1, a2},
+                    {{0x1.7413c28p-958, 0x1.2b1c66d8p+981, 0x1.eb85859p+991},
+                     {-0x1p-986, -0x1.8p+954, 0x1.7fffffffffff4p+963},
+                     {0x1.d0538a5p-958, -0x1.a58f73p+978, -0x1.c1d31b4p+989}},
+                    {{a1,
+                      {-0x1.7413c26p-958, -0x1.2b1c6718p+981, -0x1.eb858578p+991},
+                      {0x1.d0538acp-959, -0x1.a58f728p+977, -0x1.c1d31bap+988}},
+                     {a0, o1, {0x1.170ed1ecp-958, 0x1.c0aa9a3cp+980, 0x1.70a4242cp+991}, o1}}};
+  CHECK(decided_everywhere<3>(sc) == Visibility::Partial);
 }

@@ -53,13 +53,16 @@ VisOutcome<K, n> run_visibility(const SceneInput<n>& in, BuildOptions o) {
 }
 
 // Whether the answer's witnesses are right: a visible one judged visible, an
-// occluded one occluded, and present exactly as the answer says.
+// occluded one occluded, and none for a label the answer leaves out. A label
+// may be in the answer without a witness when it is proven real but no line
+// with double end points was found (visibility.hpp); check_visibility counts
+// those as visibility/nN/unwitnessed.
 template <class K, std::size_t n>
 bool witnesses_hold(const VisOutcome<K, n>& v, const VisOutcome<Exact, n>& judge_scene) {
   const auto& s = *judge_scene.s;
   const auto& r = *v.answer;
-  if (r.visible.has_value() != (r.visibility != Visibility::None)) return false;
-  if (r.occluded.has_value() != (r.visibility != Visibility::Full)) return false;
+  if (r.visible && r.visibility == Visibility::None) return false;
+  if (r.occluded && r.visibility == Visibility::Full) return false;
   if (r.visible && judge_witness<n>(*r.visible, s.shaft.A, s.shaft.B, s.occluders) != 0) return false;
   if (r.occluded && judge_witness<n>(*r.occluded, s.shaft.A, s.shaft.B, s.occluders) != 1) return false;
   return true;
@@ -196,6 +199,9 @@ void check_visibility(Source& src, Report& rep, const Pool<n>& pool) {
   if (f.answer->visibility != e.answer->visibility)
     rep.fail(check, "answers differ (exact " + outcome_name<n>(e.rule, e.answer) + ", filtered " +
                         outcome_name<n>(f.rule, f.answer) + ") on " + desc);
+  const auto& a = *e.answer;
+  if ((!a.visible && a.visibility != Visibility::None) || (!a.occluded && a.visibility != Visibility::Full))
+    rep.ran(check + "/unwitnessed");
   if (!witnesses_hold(e, e)) rep.fail(check, "an exact witness is wrong on " + desc);
   if (!witnesses_hold(f, e)) rep.fail(check, "a filtered witness is wrong on " + desc);
   // The answer is a property of the scene, not of how the tree was built.

@@ -32,10 +32,14 @@ inline constexpr std::array<InputClass, 4> all_classes{InputClass::Random, Input
 
 constexpr std::string_view to_string(InputClass c) {
   switch (c) {
-    case InputClass::Random: return "random";
-    case InputClass::Degenerate: return "degenerate";
-    case InputClass::NearDegenerate: return "near";
-    case InputClass::Extreme: return "extreme";
+    case InputClass::Random:
+      return "random";
+    case InputClass::Degenerate:
+      return "degenerate";
+    case InputClass::NearDegenerate:
+      return "near";
+    case InputClass::Extreme:
+      return "extreme";
   }
   return "?";
 }
@@ -50,7 +54,9 @@ inline std::uint64_t env_u64(const char* name, std::uint64_t fallback) {
   return (end != nullptr && *end == '\0') ? v : fallback;
 }
 
-inline double uniform(Rng& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+inline double uniform(Rng& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
 
 inline std::int64_t uniform_int(Rng& rng, std::int64_t lo, std::int64_t hi) {
   return std::uniform_int_distribution<std::int64_t>(lo, hi)(rng);
@@ -74,9 +80,11 @@ struct Plane {
 template <std::size_t n>
 Plane<n> random_plane(Rng& rng, bool integer) {
   Plane<n> h;
-  for (auto& x : h.base) x = integer ? static_cast<double>(uniform_int(rng, -(1 << 20), 1 << 20)) : uniform(rng, -1, 1);
+  for (auto& x : h.base)
+    x = integer ? static_cast<double>(uniform_int(rng, -(1 << 20), 1 << 20)) : uniform(rng, -1, 1);
   for (auto& d : h.dirs)
-    for (auto& x : d) x = integer ? static_cast<double>(uniform_int(rng, -(1 << 10), 1 << 10)) : uniform(rng, -1, 1);
+    for (auto& x : d)
+      x = integer ? static_cast<double>(uniform_int(rng, -(1 << 10), 1 << 10)) : uniform(rng, -1, 1);
   return h;
 }
 
@@ -86,7 +94,8 @@ template <std::size_t n>
 Point<n> plane_point(Rng& rng, const Plane<n>& h, bool integer) {
   Point<n> p = h.base;
   for (const auto& d : h.dirs) {
-    const double c = integer ? static_cast<double>(uniform_int(rng, -(1 << 10), 1 << 10)) : uniform(rng, -1, 1);
+    const double c =
+        integer ? static_cast<double>(uniform_int(rng, -(1 << 10), 1 << 10)) : uniform(rng, -1, 1);
     for (std::size_t i = 0; i < n; ++i) p[i] += c * d[i];
   }
   return p;
@@ -105,7 +114,9 @@ Point<n> scaled(Point<n> p, double s) {
   return p;
 }
 
-inline double extreme_scale(Rng& rng) { return std::pow(10.0, static_cast<double>(uniform_int(rng, -300, 300))); }
+inline double extreme_scale(Rng& rng) {
+  return std::pow(10.0, static_cast<double>(uniform_int(rng, -300, 300)));
+}
 
 // n+1 points of the n-space of the given class: the rows of the determinant
 // behind orientation and side.
@@ -122,7 +133,8 @@ std::array<Point<n>, n + 1> points(Rng& rng, InputClass c) {
   } else {
     const bool exact = c == InputClass::Degenerate;
     const Plane<n> h = random_plane<n>(rng, exact);
-    for (auto& p : out) p = exact ? plane_point<n>(rng, h, true) : nudge<n>(rng, plane_point<n>(rng, h, false));
+    for (auto& p : out)
+      p = exact ? plane_point<n>(rng, h, true) : nudge<n>(rng, plane_point<n>(rng, h, false));
   }
   return out;
 }
@@ -174,6 +186,17 @@ StabCase<n> stab_case(Rng& rng, InputClass c) {
   s.p = c == InputClass::Degenerate ? m : nudge<n>(rng, m);
   for (auto& x : s.q) x = static_cast<double>(uniform_int(rng, -(1 << 22), 1 << 22));
   return s;
+}
+
+// The kernel vector of K holding exactly the doubles x.
+template <class K, std::size_t D>
+typename K::template Vec<D> kernel_vec(const std::array<double, D>& x) {
+  return K::template make_vec<D>([x](auto tag) {
+    using T = typename decltype(tag)::type;
+    std::array<T, D> out;
+    for (std::size_t i = 0; i < D; ++i) out[i] = T(x[i]);
+    return out;
+  });
 }
 
 }  // namespace nvis::gen

@@ -10,7 +10,22 @@
 // line, and its closure holds real lines only on its boundary, a set of
 // measure zero on the Grassmannian. For n = 2 every bivector is a line and
 // the test never succeeds. docs/visibility.md has the argument in full.
+//
+// The converse, meets_grassmannian, proves that an open cell holds real
+// lines in a set of positive measure without finding one. For n = 2 every
+// bivector is a line, so every open cell does. For n = 3 the lines are the
+// zeros of the one Pluecker form q (x ^ x = q(x) e_0123): if q takes both
+// signs on the closed cell, it does on the open one (dense in it), which is
+// connected, so q vanishes at some x != 0 inside; there q's gradient 2 *x
+// (its Hodge dual) is not zero, so {q = 0} is a smooth hypersurface near x
+// and meets the open cell in an open piece of the Grassmannian. The signs
+// are looked for on the segments between two vertices, where
+// q((1 - t) v_i + t v_j) = (1 - t)^2 q_ii + 2 t (1 - t) b_ij + t^2 q_jj:
+// positive somewhere on [0, 1] iff q_ii > 0, q_jj > 0, or b_ij > 0 and
+// b_ij^2 > q_ii q_jj (likewise negative). For n > 3 the lines are the
+// common zeros of several forms and no such argument is used.
 #include <cstddef>
+#include <vector>
 
 #include "nvis/algebra/products.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
@@ -39,6 +54,54 @@ bool misses_grassmannian(const LineCone<K, n>& cell) {
         }
       if (pos != neg) return true;
     }
+    return false;
+  }
+}
+
+namespace detail {
+
+// Does the Pluecker form take the sign `want` on the segment [u, v] (n = 3)?
+template <class K, std::size_t n>
+bool takes_sign(const LineVec<K, n>& u, const LineVec<K, n>& v, Sign qu, Sign qv, Sign want) {
+  if (qu == want || qv == want) return true;
+  const auto form = [](auto, const auto& x, const auto& y) {
+    using T = std::decay_t<decltype(x[0])>;
+    return wedge(Bivector<4, T>(x), Bivector<4, T>(y)).c[0];
+  };
+  if (K::sign_apply(form, u, v) != want) return false;
+  const auto disc = [form](auto tag, const auto& x, const auto& y) {
+    using T = std::decay_t<decltype(x[0])>;
+    const T b = form(tag, x, y);
+    // A value, not a GMP expression that refers to dead temporaries.
+    return T(T(b * b) - T(form(tag, x, x) * form(tag, y, y)));
+  };
+  return K::sign_apply(disc, u, v) == Sign::Positive;
+}
+
+}  // namespace detail
+
+template <class K, std::size_t n>
+bool meets_grassmannian(const LineCone<K, n>& cell) {
+  if constexpr (n == 2) {
+    return true;
+  } else if constexpr (n == 3) {
+    const auto& v = cell.vertices();
+    std::vector<Sign> q;
+    for (const auto& x : v)
+      q.push_back(K::sign_apply(
+          [](auto, const auto& y) {
+            using T = std::decay_t<decltype(y[0])>;
+            return wedge(Bivector<4, T>(y), Bivector<4, T>(y)).c[0];
+          },
+          x));
+    bool pos = false, neg = false;
+    for (std::size_t i = 0; i < v.size() && !(pos && neg); ++i)
+      for (std::size_t j = i; j < v.size() && !(pos && neg); ++j) {
+        pos = pos || detail::takes_sign<K, n>(v[i], v[j], q[i], q[j], Sign::Positive);
+        neg = neg || detail::takes_sign<K, n>(v[i], v[j], q[i], q[j], Sign::Negative);
+      }
+    return pos && neg;
+  } else {
     return false;
   }
 }

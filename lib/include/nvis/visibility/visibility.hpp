@@ -6,11 +6,12 @@
 // on a leaf nothing else settles, exact ones). A label is absent from the
 // answer when every leaf of that label is proven to hold no real line: by
 // the quadric test (grassmann.hpp), on the leaf or on the parts of a few
-// bisections of it. An occluded label still without a witness then gets the pre-pass's
-// exactly aimed lines (sampled.hpp). A leaf that none of these settles
-// makes the query fail with visibility.undecided rather than guess
-// (docs/visibility.md). From scratch, a sampled pre-pass answers `partial`
-// first when it can (sampled.hpp).
+// bisections of it. A label is in it without a witness when a leaf of it is
+// proven to hold real lines (n = 2, and n = 3 by the signs of the Pluecker
+// form, grassmann.hpp) but no double line was found inside. An occluded label still without a witness then
+// gets the pre-pass's exactly aimed lines (sampled.hpp). A leaf that none of these settles makes the query
+// fail with visibility.undecided rather than guess (docs/visibility.md). From scratch, a sampled pre-pass
+// answers `partial` first when it can (sampled.hpp).
 #include <algorithm>
 #include <cstddef>
 #include <optional>
@@ -20,6 +21,8 @@
 
 #include "nvis/visibility/build.hpp"
 #include "nvis/visibility/cells.hpp"
+#include "nvis/visibility/grassmann.hpp"
+#include "nvis/visibility/quadric_witness.hpp"
 #include "nvis/visibility/sampled.hpp"
 #include "nvis/visibility/witness.hpp"
 
@@ -47,7 +50,11 @@ struct VisibilityAnswer {
 
 namespace detail {
 
-enum class Reality { Witnessed, Unreal, Undecided };
+// Witnessed: a witness line was found. Real: the cell is proven to hold
+// real lines in a set of positive measure (meets_grassmannian,
+// grassmann.hpp) but no witness has been found yet. Unreal: proven to hold
+// none (misses_grassmannian).
+enum class Reality { Witnessed, Real, Unreal, Undecided };
 
 // Bisect by the hyperplane through the ridge of two facets, the first
 // such hyperplane that cuts the cell.
@@ -65,28 +72,39 @@ Reality reality(const LineCone<K, n>& c, const Shaft<K, n>& shaft, const ShaftPi
                 std::optional<Segment<n>>& witness) {
   if ((witness = witness_line<K, n>(c, shaft, piece))) return Reality::Witnessed;
   if (misses_grassmannian<K, n>(c)) return Reality::Unreal;
-  if (depth == 0) return Reality::Undecided;
-  auto r = bisect<K, n>(c);
-  if (!r) return Reality::Undecided;
+  const auto r = depth > 0 ? bisect<K, n>(c) : std::nullopt;
+  const auto proven = [&c] { return meets_grassmannian<K, n>(c) ? Reality::Real : Reality::Undecided; };
+  if (!r) return proven();
   const Reality p = reality<K, n>(*r->positive, shaft, piece, depth - 1, witness);
   if (p == Reality::Witnessed) return p;
   const Reality q = reality<K, n>(*r->negative, shaft, piece, depth - 1, witness);
   if (q == Reality::Witnessed) return q;
-  return p == Reality::Unreal && q == Reality::Unreal ? Reality::Unreal : Reality::Undecided;
+  if (p == Reality::Unreal && q == Reality::Unreal) return Reality::Unreal;
+  if (p == Reality::Real || q == Reality::Real) return Reality::Real;
+  return proven();
 }
 
 // For a certified kernel, a leaf the double candidates, the quadric test
-// and the bisections left undecided gets the exactly computed candidates
-// (witness.hpp, exact_witness_line). They come last because they cost the
-// most: tried on every leaf and part the doubles missed, they made the n = 5
+// and the bisections left without a witness gets the exactly computed
+// candidates (witness.hpp, exact_witness_line), then for n = 3 the ones
+// aimed at the Pluecker quadric (quadric_witness.hpp), whose search can
+// also prove the leaf real. They come last because they cost the most:
+// tried on every leaf and part the doubles missed, they made the n = 5
 // pre-pass test six times slower. Only for n <= 3 so far: on an n = 4
 // nvis-fuzz scene of frame 2^-637 .. 2^976 (seed 1, case 10) they ran for
 // minutes where the query used to stop with visibility.undecided at once.
-template <class K, std::size_t n>
-bool exact_witness(const LineCone<K, n>& cell, const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece,
-                   std::optional<Segment<n>>& witness) {
-  if constexpr (K::certified && n <= 3) witness = exact_witness_line<K, n>(cell, shaft, piece);
-  return witness.has_value();
+template <class K, std::size_t n, class Frame>
+Reality dear_witness(const LineCone<K, n>& cell, const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece,
+                     Frame frame, Reality r, std::optional<Segment<n>>& witness) {
+  if constexpr (K::certified && n <= 3) {
+    if ((witness = exact_witness_line<K, n>(cell, shaft, piece, frame()))) return Reality::Witnessed;
+    if constexpr (n == 3) {
+      QuadricSearch q = quadric_witness_line<K>(cell, shaft, piece, frame());
+      if ((witness = q.witness)) return Reality::Witnessed;
+      if (q.meets || q.exact) return Reality::Real;
+    }
+  }
+  return r;
 }
 
 // An occluded witness aimed through the blockers (sampled.hpp), for when
@@ -104,11 +122,19 @@ std::optional<Segment<n>> aimed_occluded_witness(const VisibilityStructure<K, n>
 
 }  // namespace detail
 
-// Requires the leaf cells (kept by the builder, or rebuild_cells()).
+// Requires the leaf cells (kept by the builder, or rebuild_cells()). A
+// label proven present (Reality::Real) for which no leaf gave a witness is
+// in the answer without one: its real lines lie in a sliver that no line
+// with double end points was found in.
 template <class K, std::size_t n>
 VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_depth = 3) {
   std::optional<Segment<n>> found[2];
-  bool undecided[2] = {false, false};
+  bool real[2] = {false, false}, undecided[2] = {false, false};
+  std::optional<detail::BalanceFrame<n>> frame;
+  const auto frame_of = [&]() -> const detail::BalanceFrame<n>& {
+    if (!frame) frame = detail::balance_frame<n>(s.shaft.A.vertices, s.shaft.B.vertices);
+    return *frame;
+  };
   // First pass: cheap witnesses only; second: proofs for the labels without.
   for (int pass = 0; pass < 2; ++pass)
     for (std::size_t p = 0; p < s.roots.size(); ++p)
@@ -118,21 +144,25 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
         const auto& piece = s.shaft.pieces[p];
         if (pass == 0) {
           found[l] = witness_line<K, n>(cell, s.shaft, piece);
-        } else if (detail::reality<K, n>(cell, s.shaft, piece, refine_depth, found[l]) ==
-                   detail::Reality::Undecided) {
-          undecided[l] = !detail::exact_witness<K, n>(cell, s.shaft, piece, found[l]);
+          return;
         }
+        detail::Reality r = detail::reality<K, n>(cell, s.shaft, piece, refine_depth, found[l]);
+        if (r == detail::Reality::Real || r == detail::Reality::Undecided)
+          r = detail::dear_witness<K, n>(cell, s.shaft, piece, frame_of, r, found[l]);
+        real[l] = real[l] || r == detail::Reality::Real;
+        undecided[l] = undecided[l] || r == detail::Reality::Undecided;
       });
-  if (!found[1] && undecided[1]) found[1] = detail::aimed_occluded_witness<K, n>(s);
+  if (!found[1] && (undecided[1] || real[1])) found[1] = detail::aimed_occluded_witness<K, n>(s);
   for (int l = 0; l < 2; ++l)
-    if (!found[l] && undecided[l])
+    if (!found[l] && !real[l] && undecided[l])
       throw Error("visibility.undecided",
                   std::string("a ") + (l == 0 ? "visible" : "occluded") +
                       " cell could be neither shown to hold real lines nor shown to hold none");
   VisibilityAnswer<n> out;
   out.visible = found[0];
   out.occluded = found[1];
-  out.visibility = !out.occluded ? Visibility::Full : (!out.visible ? Visibility::None : Visibility::Partial);
+  const bool visible = found[0] || real[0], occluded = found[1] || real[1];
+  out.visibility = !occluded ? Visibility::Full : (!visible ? Visibility::None : Visibility::Partial);
   return out;
 }
 

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "nvis/geometry/point.hpp"
@@ -114,6 +115,18 @@ std::optional<Segment<n>> accepted(const LineCone<K, n>& cell, const std::option
   return Segment<n>{*a, *b};
 }
 
+// H_A and H_B exactly, oriented as in witness_line.
+template <class K, std::size_t n>
+std::pair<ExactVector<n + 1>, ExactVector<n + 1>> oriented_planes(const Shaft<K, n>& shaft,
+                                                                  const ShaftPiece<K, n>& piece) {
+  std::pair<ExactVector<n + 1>, ExactVector<n + 1>> h{K::exact(shaft.ha), K::exact(shaft.hb)};
+  if (piece.sigma_a > 0)
+    for (auto& x : h.first) x = -x;
+  if (piece.sigma_b < 0)
+    for (auto& x : h.second) x = -x;
+  return h;
+}
+
 }  // namespace detail
 
 template <class K, std::size_t n>
@@ -134,18 +147,16 @@ std::optional<Segment<n>> witness_line(const LineCone<K, n>& cell, const Shaft<K
 // exact meets), so it is tried after the cheaper proof that the cell holds
 // no real line (visibility.hpp, `reality`).
 // H_A and H_B are oriented as in witness_line.
+// The frame depends on A and B only: make it once per shaft
+// (detail::balance_frame).
 template <class K, std::size_t n>
 std::optional<Segment<n>> exact_witness_line(const LineCone<K, n>& cell, const Shaft<K, n>& shaft,
-                                             const ShaftPiece<K, n>& piece) {
+                                             const ShaftPiece<K, n>& piece,
+                                             const detail::BalanceFrame<n>& frame) {
   static_assert(K::certified);
-  ExactVector<n + 1> ha = K::exact(shaft.ha), hb = K::exact(shaft.hb);
-  if (piece.sigma_a > 0)
-    for (auto& x : ha) x = -x;
-  if (piece.sigma_b < 0)
-    for (auto& x : hb) x = -x;
+  const auto [ha, hb] = detail::oriented_planes<K, n>(shaft, piece);
   std::vector<ExactVector<line_space_dim<n>>> vertices;
   for (const auto& x : cell.vertices()) vertices.push_back(K::exact(x));
-  const auto frame = detail::balance_frame<n>(shaft.A.vertices, shaft.B.vertices);
   for (const auto& c : detail::exact_witness_candidates<n>(vertices, frame))
     if (auto w = detail::accepted<K, n>(cell, detail::nearest_point<n>(meet_point<Exact, n>(c, ha)),
                                         detail::nearest_point<n>(meet_point<Exact, n>(c, hb))))
