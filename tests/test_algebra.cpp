@@ -1,6 +1,5 @@
 // The Grassmann algebra against the paper's worked examples and theorems.
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "nvis/algebra/products.hpp"
@@ -37,9 +36,9 @@ TEST_CASE("Example 1: the 2-D line through (1,0,1) and (2,1,1)") {
   // (1, -1, -1) in the basis (e0^e1, e1^e2, e2^e0); expanding by hand gives
   // +1 on e2^e0, so the printed third coordinate has a sign erratum
   // (docs/paper-errata.md). Our basis is lexicographic (e0^e1, e0^e2, e1^e2).
-  REQUIRE(l.c[0] == 1);    // e0^e1
-  REQUIRE(l.c[2] == -1);   // e1^e2
-  REQUIRE(-l.c[1] == 1);   // e2^e0 = -(e0^e2)
+  REQUIRE(l.c[0] == 1);   // e0^e1
+  REQUIRE(l.c[2] == -1);  // e1^e2
+  REQUIRE(-l.c[1] == 1);  // e2^e0 = -(e0^e2)
 }
 
 TEST_CASE("Theorem 2: L1 ^ delta(L2) is the inner product, for any bivectors") {
@@ -147,4 +146,18 @@ TEST_CASE("duality: delta is an isomorphism, delta(l) ^ ... matches the pseudosc
     REQUIRE(nonzero == dnonzero);
     REQUIRE(pseudoscalar_coordinate(wedge(l, d)) == -inner(l, l));
   }
+}
+
+TEST_CASE("wedge_component is one component of the exterior product") {
+  std::mt19937 rng(5);
+  const auto check = [&rng]<std::size_t N>(std::integral_constant<std::size_t, N>) {
+    for (int t = 0; t < 100; ++t) {
+      const auto a = random_bivector<N>(rng), b = random_bivector<N>(rng);
+      const auto w = wedge(a, b);
+      for (std::size_t k = 0; k < w.c.size(); ++k) REQUIRE(wedge_component(a, b, k) == w.c[k]);
+    }
+  };
+  check(std::integral_constant<std::size_t, 4>{});
+  check(std::integral_constant<std::size_t, 5>{});
+  check(std::integral_constant<std::size_t, 6>{});
 }

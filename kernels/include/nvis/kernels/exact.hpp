@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 
 #include "nvis/kernels/exact_enclosure.hpp"
@@ -44,6 +45,12 @@ struct Exact {
   template <class F, std::size_t... Ds>
   static Sign sign_apply(F f, const Vec<Ds>&... in) {
     return static_cast<Sign>(sgn(mpz_class(f(As<mpz_class>{}, in...))));
+  }
+
+  // sign_apply when its first, cheap stage decides (always, here).
+  template <class F, std::size_t... Ds>
+  static std::optional<Sign> cheap_sign_apply(F f, const Vec<Ds>&... in) {
+    return sign_apply(f, in...);
   }
 
   template <std::size_t D>

@@ -104,6 +104,10 @@ struct Filtered {
 
   // `f` is stored for the exact value, so it must own what it reads: capture
   // inputs by value.
+  // An interval that overflowed is replaced at once by the enclosure of the
+  // exact value (from_exact): left infinite, it would leave every later
+  // sign to exact arithmetic (an n = 4 nvis-fuzz scene of frame
+  // 2^-637 .. 2^976 decided no polar form of its lines by intervals).
   template <std::size_t D, class F>
   static Vec<D> make_vec(F f) {
     Vec<D> v;
@@ -111,6 +115,7 @@ struct Filtered {
       RoundingGuard guard;
       v.iv = normalized<D>(f(As<Interval>{}));
     }
+    if (!all_finite<D>(v.iv)) return from_exact<D>(Exact::make_vec<D>(f));
     v.ex = std::make_shared<const LazyExact<D>>(
         std::function<ExactVector<D>()>([f] { return Exact::make_vec<D>(f); }));
     return v;
@@ -133,6 +138,7 @@ struct Filtered {
       RoundingGuard guard;
       out.iv = normalized<DOut>(f(As<Interval>{}, in.best()...));
     }
+    if (!all_finite<DOut>(out.iv)) return from_exact<DOut>(Exact::apply<DOut>(f, in.exact()...));
     out.ex = std::make_shared<const LazyExact<DOut>>(
         std::function<ExactVector<DOut>()>([f, ex = std::make_tuple(in.ex...)] {
           return std::apply([&f](const auto&... e) { return Exact::apply<DOut>(f, e->get()...); }, ex);
@@ -149,6 +155,14 @@ struct Filtered {
       if (const auto s = interval_apply(f, in...)) return *s;
     ++filter_stats().exact_calls;
     return Exact::sign_apply(f, in.exact()...);
+  }
+
+  // The intervals' sign when they are sure of it, else none: for a caller
+  // that can often decide without the dearer stages of sign_apply
+  // (misses_grassmannian, which needs only one sure sign of each kind).
+  template <class F, std::size_t... Ds>
+  static std::optional<Sign> cheap_sign_apply(F f, const Vec<Ds>&... in) {
+    return interval_apply(f, in...);
   }
 
   template <std::size_t D>

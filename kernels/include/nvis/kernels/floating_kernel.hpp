@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <span>
 
 #include "nvis/kernels/number_tag.hpp"
@@ -43,6 +44,12 @@ struct FloatingKernel {
   template <class F, std::size_t... Ds>
   static Sign sign_apply(F f, const Vec<Ds>&... in) {
     return sign_of(f(As<T>{}, in...));
+  }
+
+  // sign_apply when its first, cheap stage decides (always, here).
+  template <class F, std::size_t... Ds>
+  static std::optional<Sign> cheap_sign_apply(F f, const Vec<Ds>&... in) {
+    return sign_apply(f, in...);
   }
 
   template <std::size_t D>

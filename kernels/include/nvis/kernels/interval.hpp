@@ -51,6 +51,14 @@ inline Interval times_positive(const Interval& p, const Interval& x) {
   return Interval(-(CGAL::IA_opacify(-x.inf()) * lo), x.sup() * hi);
 }
 
+// Are both ends of every interval finite?
+template <std::size_t D>
+bool all_finite(const std::array<Interval, D>& v) {
+  for (const auto& x : v)
+    if (!std::isfinite(x.inf()) || !std::isfinite(x.sup())) return false;
+  return true;
+}
+
 // Rescale by a power of two so that the largest magnitude is about 1
 // (when it is far from 1);
 // exact for intervals (barring underflow, which interval arithmetic keeps

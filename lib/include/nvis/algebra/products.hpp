@@ -79,6 +79,24 @@ KVector<N, GA + GB, T> wedge(const KVector<N, GA, T>& a, const KVector<N, GB, T>
   return r;
 }
 
+// (a ^ b).c[k] alone: the terms of one blade of the product, a fifth (n = 4)
+// or a fifteenth (n = 5) of the whole for two bivectors, where a predicate
+// needs one component (grassmann.hpp).
+template <std::size_t N, std::size_t GA, std::size_t GB, class T>
+T wedge_component(const KVector<N, GA, T>& a, const KVector<N, GB, T>& b, std::size_t k) {
+  static_assert(GA + GB <= N, "the exterior product would exceed the pseudoscalar's grade");
+  static constexpr auto table = detail::wedge_table<N, GA, GB>();
+  T r(0);
+  for (const auto& t : table) {
+    if (t.k != k) continue;
+    if (t.s > 0)
+      r += a.c[t.i] * b.c[t.j];
+    else
+      r -= a.c[t.i] * b.c[t.j];
+  }
+  return r;
+}
+
 // a _| b, the left contraction (Dorst, Fontijne and Mann, Sect. 3.3).
 template <std::size_t N, std::size_t GA, std::size_t GB, class T>
 KVector<N, GB - GA, T> left_contraction(const KVector<N, GA, T>& a, const KVector<N, GB, T>& b) {

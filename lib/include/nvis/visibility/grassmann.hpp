@@ -25,6 +25,7 @@
 // b_ij^2 > q_ii q_jj (likewise negative). For n > 3 the lines are the
 // common zeros of several forms and no such argument is used.
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "nvis/algebra/products.hpp"
@@ -32,28 +33,56 @@
 
 namespace nvis {
 
+namespace detail {
+
+// Does the polar form b_c take one kind of nonzero sign on every pair of
+// vertices (i <= j), and no other? The kernel's cheap stage goes first over
+// every pair and the dearer stages only over the pairs it left unsure, while
+// one kind is still missing: most components show both kinds at once, and
+// on far or widely scaled frames (nvis-fuzz n = 4, seed 1, case 10) an
+// unsure pair costs an exact product of numbers of thousands of bits.
+template <class K, std::size_t n>
+bool one_signed_component(const std::vector<LineVec<K, n>>& v, std::size_t c) {
+  constexpr std::size_t N = n + 1;
+  const auto polar = [c](auto, const auto& x, const auto& y) {
+    using T = std::decay_t<decltype(x[0])>;
+    return wedge_component(Bivector<N, T>(x), Bivector<N, T>(y), c);
+  };
+  bool pos = false, neg = false;
+  const auto see = [&](Sign s) {
+    pos = pos || s == Sign::Positive;
+    neg = neg || s == Sign::Negative;
+    return pos && neg;
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> unsure;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (std::size_t j = i; j < v.size(); ++j) {
+      if (const auto s = K::cheap_sign_apply(polar, v[i], v[j])) {
+        if (see(*s)) return false;
+      } else {
+        unsure.emplace_back(i, j);
+      }
+    }
+  // In a scrambled order: the pairs of one vertex are often exact zeros
+  // (lines that meet), each an exact product, so a cell holding real lines
+  // showed both signs only after thousands of them in vertex order.
+  const std::size_t u = unsure.size(), step = u % 1000003 == 0 ? 1 : 1000003;
+  for (std::size_t t = 0; t < u; ++t) {
+    const auto [i, j] = unsure[(t * step) % u];
+    if (see(K::sign_apply(polar, v[i], v[j]))) return false;
+  }
+  return pos != neg;
+}
+
+}  // namespace detail
+
 template <class K, std::size_t n>
 bool misses_grassmannian(const LineCone<K, n>& cell) {
   if constexpr (n < 3) {
     return false;
   } else {
-    constexpr std::size_t N = n + 1;
-    const auto& v = cell.vertices();
-    for (std::size_t c = 0; c < binomial(N, 4); ++c) {
-      bool pos = false, neg = false;
-      for (std::size_t i = 0; i < v.size() && !(pos && neg); ++i)
-        for (std::size_t j = i; j < v.size() && !(pos && neg); ++j) {
-          const Sign s = K::sign_apply(
-              [c](auto, const auto& x, const auto& y) {
-                using T = std::decay_t<decltype(x[0])>;
-                return wedge(Bivector<N, T>(x), Bivector<N, T>(y)).c[c];
-              },
-              v[i], v[j]);
-          pos = pos || s == Sign::Positive;
-          neg = neg || s == Sign::Negative;
-        }
-      if (pos != neg) return true;
-    }
+    for (std::size_t c = 0; c < binomial(n + 1, 4); ++c)
+      if (detail::one_signed_component<K, n>(cell.vertices(), c)) return true;
     return false;
   }
 }
