@@ -18,7 +18,8 @@
 //    NVIS_VIS_BENCH_LAZY_DIMS; Exact only at n = 3), 1 .. 50 occluders,
 //    random and clustered, Filtered and Exact, the lazy query against the
 //    full build on the same scenes (seeds 1 .. NVIS_VIS_BENCH_SEEDS, default 10), with
-//    how many of them the pre-pass answered.
+//    how many of them the pre-pass answered (partial by two lines, or full
+//    by blocked.hpp, without a tree).
 //
 // Environment: NVIS_VIS_BENCH_MAX caps the occluder counts (default 200),
 // NVIS_VIS_BENCH_BUDGET is the CPU seconds per configuration (default 20),
@@ -368,8 +369,10 @@ LazyRow lazy_one(std::size_t m, bool clustered, std::size_t seeds, bool lazy, do
     };
     times.push_back(cpu_per_call(query, budget / 4 / static_cast<double>(seeds), runs));
     ++row.verdicts[static_cast<int>(r.visibility)];
-    if (lazy) {
-      row.answered += sampled_witnesses<K, n>(a, b, occ).partial() ? 1 : 0;
+    if (lazy) {  // without a tree: partial by two lines, or full (blocked.hpp)
+      auto s = visibility_input<K, n>(a, b, occ);
+      const auto w = sampled_witnesses<K, n>(s, admitted_per_piece<K, n>(s, s.stats));
+      row.answered += w.partial() || (w.visible && !occluded_has_measure<K, n>(s)) ? 1 : 0;
     }
   }
   row.seconds = median(times);

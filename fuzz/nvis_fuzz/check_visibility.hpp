@@ -151,6 +151,34 @@ bool same_segment(const std::optional<Segment<n>>& x, const std::optional<Segmen
   return x.has_value() == y.has_value() && (!x || (x->a == y->a && x->b == y->b));
 }
 
+// The n-space test of the occluded label (blocked.hpp) on Filtered and
+// Exact, against the tree's occluded leaves: an occluded leaf with a
+// witness line (exactly inside it, judged here) means some occluder blocks
+// lines of positive measure.
+template <std::size_t n>
+void check_occluded_measure(Report& rep, const SceneInput<n>& in, const VisOutcome<Exact, n>& e,
+                            const std::string& desc) {
+  const std::string check = named<n>("visibility/occluded_measure");
+  const auto run = [&]<class K>(K) {
+    return occluded_has_measure<K, n>(visibility_input<K, n>(in.a.pts, in.b.pts, occluder_points<n>(in)));
+  };
+  const bool exact = run(Exact{});
+  rep.ran(check + (exact ? "/positive" : "/zero"));
+  if (exact != run(Filtered{})) rep.fail(check, "Filtered and Exact differ on " + desc);
+  const auto& s = *e.s;
+  bool witnessed = false;
+  for (std::size_t p = 0; p < s.roots.size() && !witnessed; ++p)
+    for_each_leaf(s, p, [&](std::uint32_t id, const LineCone<Exact, n>& cell) {
+      if (witnessed || s.nodes[id].label != Label::Occluded) return;
+      const auto w = witness_line<Exact, n>(cell, s.shaft, s.shaft.pieces[p]);
+      witnessed = w && judge_witness<n>(*w, s.shaft.A, s.shaft.B, s.occluders) == 1;
+    });
+  if (witnessed && !exact)
+    rep.fail(check,
+             "an occluded leaf holds an occluded line, but no occluder blocks a set of positive measure on " +
+                 desc);
+}
+
 // The lazy pre-pass of `visible` (sampled.hpp): Filtered proves Exact's
 // witnesses, each passes the judge, and what they prove agrees with the
 // tree's answer where the tree decides.
@@ -168,6 +196,7 @@ void check_sampled(Report& rep, const SceneInput<n>& in, const VisOutcome<Exact,
     rep.fail(check, "a pre-pass visible witness is wrong on " + desc);
   if (se.occluded && judge_witness<n>(*se.occluded, s.shaft.A, s.shaft.B, s.occluders) != 1)
     rep.fail(check, "a pre-pass occluded witness is wrong on " + desc);
+  check_occluded_measure<n>(rep, in, e, desc);
   if (!e.answer) return;  // the tree could not decide: nothing to compare with
   if (se.partial()) rep.ran(check + "/partial");
   const Visibility v = e.answer->visibility;

@@ -1,17 +1,20 @@
 #pragma once
 // visibility(A, B, occluders): none, partial or full in the measure sense of
-// PROTOCOL.md, exactly, with witnesses. A leaf counts only if it holds real
-// lines in a set of positive measure; that is proven by a witness line
-// strictly inside it (witness.hpp: double candidates; for a certified kernel,
-// on a leaf nothing else settles, exact ones). A label is absent from the
-// answer when every leaf of that label is proven to hold no real line: by
-// the quadric test (grassmann.hpp), on the leaf or on the parts of a few
-// bisections of it. A label is in it without a witness when a leaf of it is
-// proven to hold real lines (n = 2, and n = 3 by the signs of the Pluecker
-// form, grassmann.hpp) but no double line was found inside. An occluded label still without a witness then
-// gets the pre-pass's exactly aimed lines (sampled.hpp). A leaf that none of these settles makes the query
-// fail with visibility.undecided rather than guess (docs/visibility.md). From scratch, a sampled pre-pass
-// answers `partial` first when it can (sampled.hpp).
+// PROTOCOL.md, exactly, with witnesses. The occluded label is in the answer
+// iff some occluder meets int conv(A u B) in a set open in its hyperplane
+// (blocked.hpp: an n-space test, exact for every n). The visible label is
+// in it iff a visible leaf holds real lines in a set of positive measure:
+// proven by a witness line strictly inside it (witness.hpp: double
+// candidates; for a certified kernel, on a leaf nothing else settles, exact
+// and aimed ones), or without one (n = 2, and n = 3 by the signs of the
+// Pluecker form, grassmann.hpp); absent when every visible leaf is proven
+// to hold no real line (the quadric test, on the leaf or on the parts of a
+// few bisections of it). A visible leaf that none of these settles makes
+// the query fail with visibility.undecided rather than guess
+// (docs/visibility.md). Witnesses of the occluded label come from its
+// leaves, or the pre-pass's exactly aimed lines (sampled.hpp). From scratch,
+// a sampled pre-pass answers `partial` first when it can, and `full` with
+// blocked.hpp (sampled.hpp).
 #include <algorithm>
 #include <cstddef>
 #include <optional>
@@ -19,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "nvis/visibility/blocked.hpp"
 #include "nvis/visibility/build.hpp"
 #include "nvis/visibility/cells.hpp"
 #include "nvis/visibility/grassmann.hpp"
@@ -122,14 +126,18 @@ std::optional<Segment<n>> aimed_occluded_witness(const VisibilityStructure<K, n>
 
 }  // namespace detail
 
-// Requires the leaf cells (kept by the builder, or rebuild_cells()). A
-// label proven present (Reality::Real) for which no leaf gave a witness is
-// in the answer without one: its real lines lie in a sliver that no line
-// with double end points was found in.
+// Requires the leaf cells (kept by the builder, or rebuild_cells()).
+// Whether the occluded label is in the answer is decided in the n-space
+// (blocked.hpp, exact for every n); the leaves give its witness, and decide
+// the visible label. A label proven present (blocked.hpp, or
+// Reality::Real) for which no leaf gave a witness is in the answer without
+// one: its real lines lie in slivers that no line with double end points
+// was found in.
 template <class K, std::size_t n>
 VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_depth = 3) {
   std::optional<Segment<n>> found[2];
-  bool real[2] = {false, false}, undecided[2] = {false, false};
+  const bool occluded = occluded_has_measure<K, n>(s);
+  bool real[2] = {false, occluded}, undecided[2] = {false, false};
   std::optional<detail::BalanceFrame<n>> frame;
   const auto frame_of = [&]() -> const detail::BalanceFrame<n>& {
     if (!frame) frame = detail::balance_frame<n>(s.shaft.A.vertices, s.shaft.B.vertices);
@@ -140,7 +148,7 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
     for (std::size_t p = 0; p < s.roots.size(); ++p)
       for_each_leaf(s, p, [&](std::uint32_t id, const LineCone<K, n>& cell) {
         const int l = s.nodes[id].label == Label::Visible ? 0 : 1;
-        if (found[l]) return;
+        if (found[l] || (l == 1 && !occluded)) return;
         const auto& piece = s.shaft.pieces[p];
         if (pass == 0) {
           found[l] = witness_line<K, n>(cell, s.shaft, piece);
@@ -152,24 +160,24 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
         real[l] = real[l] || r == detail::Reality::Real;
         undecided[l] = undecided[l] || r == detail::Reality::Undecided;
       });
-  if (!found[1] && (undecided[1] || real[1])) found[1] = detail::aimed_occluded_witness<K, n>(s);
-  for (int l = 0; l < 2; ++l)
-    if (!found[l] && !real[l] && undecided[l])
-      throw Error("visibility.undecided",
-                  std::string("a ") + (l == 0 ? "visible" : "occluded") +
-                      " cell could be neither shown to hold real lines nor shown to hold none");
+  if (!found[1] && occluded) found[1] = detail::aimed_occluded_witness<K, n>(s);
+  if (!found[0] && !real[0] && undecided[0])
+    throw Error("visibility.undecided",
+                "a visible cell could be neither shown to hold real lines nor shown to hold none");
   VisibilityAnswer<n> out;
   out.visible = found[0];
   out.occluded = found[1];
-  const bool visible = found[0] || real[0], occluded = found[1] || real[1];
+  const bool visible = found[0] || real[0];
   out.visibility = !occluded ? Visibility::Full : (!visible ? Visibility::None : Visibility::Partial);
   return out;
 }
 
 // The query from scratch. Lazy: the sampled pre-pass (sampled.hpp) answers
-// `partial` without a tree when two of its lines prove it; otherwise the
-// tree is built from the same admitted blockers and decides, as
-// visibility(build_visibility(a, b, occluders)) does.
+// `partial` without a tree when two of its lines prove it, and `full` when
+// it found a visible line and no occluder blocks lines of positive measure
+// (blocked.hpp); otherwise the tree is built from the same admitted
+// blockers and decides, as visibility(build_visibility(a, b, occluders))
+// does.
 template <class K, std::size_t n>
 VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                const std::vector<std::vector<Point<n>>>& occluders) {
@@ -177,6 +185,7 @@ VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector
   auto blockers = admitted_per_piece<K, n>(s, s.stats);
   const SampledWitnesses<n> w = sampled_witnesses<K, n>(s, blockers);
   if (w.partial()) return {Visibility::Partial, w.visible, w.occluded};
+  if (w.visible && !occluded_has_measure<K, n>(s)) return {Visibility::Full, w.visible, std::nullopt};
   build_tree<K, n>(s, std::move(blockers));
   return visibility(s);
 }
