@@ -139,8 +139,16 @@ void check_scene(const Scene<n>& sc, Tally& t) {
   if (!full) return;
   REQUIRE(lazy);
   CHECK(lazy->visibility == full->visibility);
-  CHECK(same<n>(lazy->visible, full->visible));
-  CHECK(same<n>(lazy->occluded, full->occluded));
+  // A `full` proven without the tree (blocked.hpp) keeps the pre-pass's
+  // visible line, which need not be the tree's: both are judged.
+  CHECK(lazy->visible.has_value() == full->visible.has_value());
+  CHECK(lazy->occluded.has_value() == full->occluded.has_value());
+  if (lazy->visible) CHECK(judge_line<n>(*lazy->visible, sc) == 0);
+  if (lazy->occluded) CHECK(judge_line<n>(*lazy->occluded, sc) == 1);
+  if (lazy->visibility != Visibility::Full || !f->visible) {
+    CHECK(same<n>(lazy->visible, full->visible));
+    CHECK(same<n>(lazy->occluded, full->occluded));
+  }
   // A one-sided proof never contradicts the tree.
   if (f->visible) CHECK(full->visibility != Visibility::None);
   if (f->occluded) CHECK(full->visibility != Visibility::Full);
