@@ -94,13 +94,15 @@ Reality reality(const LineCone<K, n>& c, const Shaft<K, n>& shaft, const ShaftPi
 // aimed at the Pluecker quadric (quadric_witness.hpp), whose search can
 // also prove the leaf real. They come last because they cost the most:
 // tried on every leaf and part the doubles missed, they made the n = 5
-// pre-pass test six times slower. Only for n <= 3 so far: on an n = 4
-// nvis-fuzz scene of frame 2^-637 .. 2^976 (seed 1, case 10) they ran for
-// minutes where the query used to stop with visibility.undecided at once.
+// pre-pass test six times slower. From 459910b to this they were kept to
+// n <= 3: on an n = 4 nvis-fuzz scene of frame 2^-637 .. 2^976 (seed 1,
+// case 10) they ran for minutes, while every interval of its lines had
+// overflowed; since Filtered replaces an overflowed interval by the exact
+// value's enclosure, its query takes 2.3 s and decides it (partial).
 template <class K, std::size_t n, class Frame>
 Reality dear_witness(const LineCone<K, n>& cell, const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece,
                      Frame frame, Reality r, std::optional<Segment<n>>& witness) {
-  if constexpr (K::certified && n <= 3) {
+  if constexpr (K::certified) {
     if ((witness = exact_witness_line<K, n>(cell, shaft, piece, frame()))) return Reality::Witnessed;
     if constexpr (n == 3) {
       QuadricSearch q = quadric_witness_line<K>(cell, shaft, piece, frame());
