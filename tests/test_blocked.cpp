@@ -11,29 +11,10 @@
 #include "test_visibility_scenes.hpp"
 
 using namespace nvis;
+using vis_test::box;
 using vis_test::Pts;
 
 namespace {
-
-// The box prod [lo_i, hi_i] (corners; a coordinate with lo_i == hi_i is
-// fixed, so one fixed coordinate gives an (n-1)-face).
-template <std::size_t n>
-Pts<n> box(const std::array<double, n>& lo, const std::array<double, n>& hi) {
-  Pts<n> out{Point<n>{}};
-  for (std::size_t i = 0; i < n; ++i) {
-    Pts<n> next;
-    for (auto p : out) {
-      p[i] = lo[i];
-      next.push_back(p);
-      if (hi[i] != lo[i]) {
-        p[i] = hi[i];
-        next.push_back(p);
-      }
-    }
-    out = next;
-  }
-  return out;
-}
 
 // [0, 1]^(n-1) x [h0, h1] with coordinate 0 in [x0, x1].
 template <std::size_t n>

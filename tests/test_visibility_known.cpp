@@ -14,29 +14,10 @@
 #include "test_visibility_scenes.hpp"
 
 using namespace nvis;
+using vis_test::box;
 using vis_test::Pts;
 
 namespace {
-
-// The box prod [lo_i, hi_i] of R^n: its corners, where a coordinate with
-// lo_i == hi_i is fixed (so a box of one fixed coordinate is an (n-1)-face).
-template <std::size_t n>
-Pts<n> box(const std::array<double, n>& lo, const std::array<double, n>& hi) {
-  Pts<n> out{Point<n>{}};
-  for (std::size_t i = 0; i < n; ++i) {
-    Pts<n> next;
-    for (auto p : out) {
-      p[i] = lo[i];
-      next.push_back(p);
-      if (hi[i] != lo[i]) {
-        p[i] = hi[i];
-        next.push_back(p);
-      }
-    }
-    out = next;
-  }
-  return out;
-}
 
 // The box [lo, hi]^(n-1) x {h} with coordinate i (i < n-1) set to [l, r].
 template <std::size_t n>

@@ -49,6 +49,26 @@ Pts<n> slab_face(double lo, double hi, double h, bool box = n <= 3) {
   return out;
 }
 
+// The box prod [lo_i, hi_i] of R^n: its corners, where a coordinate with
+// lo_i == hi_i is fixed (so a box of one fixed coordinate is an (n-1)-face).
+template <std::size_t n>
+Pts<n> box(const std::array<double, n>& lo, const std::array<double, n>& hi) {
+  Pts<n> out{nvis::Point<n>{}};
+  for (std::size_t i = 0; i < n; ++i) {
+    Pts<n> next;
+    for (auto p : out) {
+      p[i] = lo[i];
+      next.push_back(p);
+      if (hi[i] != lo[i]) {
+        p[i] = hi[i];
+        next.push_back(p);
+      }
+    }
+    out = next;
+  }
+  return out;
+}
+
 // The same with its first coordinate range shifted.
 template <std::size_t n>
 Pts<n> shifted(Pts<n> f, std::size_t axis, double d) {

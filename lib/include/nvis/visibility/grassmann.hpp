@@ -54,7 +54,9 @@ bool one_signed_component(const std::vector<LineVec<K, n>>& v, std::size_t c) {
     neg = neg || s == Sign::Negative;
     return pos && neg;
   };
-  std::vector<std::pair<std::size_t, std::size_t>> unsure;
+  // Reused across calls: this runs for every leaf the builder makes.
+  thread_local std::vector<std::pair<std::size_t, std::size_t>> unsure;
+  unsure.clear();
   for (std::size_t i = 0; i < v.size(); ++i)
     for (std::size_t j = i; j < v.size(); ++j) {
       if (const auto s = K::cheap_sign_apply(polar, v[i], v[j])) {
