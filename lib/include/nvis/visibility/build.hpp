@@ -3,8 +3,10 @@
 // operations (Naylor, Amanatides and Thibault 1990) with the Bajaj-Pascucci
 // split. Each occluder that survives culling (admit.hpp) is inserted into
 // every visible leaf of every piece, the biggest blockers first
-// (occluder_order.hpp), and a piece with no visible leaf left takes no more
-// occluders.
+// (occluder_order.hpp), depth-first: a leaf's visible parts take the next
+// occluder before any other leaf does, so the lazy query can stop at the
+// first leaves that settle it (build_tree_until), and an occluded leaf
+// takes no more occluders.
 // An occluder's blocked set is the union of two convex classes (all signs
 // >= 0, all <= 0, blocker.hpp); a cell meets class s only if every
 // hyperplane of the occluder has a vertex of the cell strictly on side s,
@@ -16,6 +18,8 @@
 // hold no real line (grassmann.hpp) become empty leaves and are never split
 // again. A hyperplane shared by several occluders (a common edge) is stored
 // once (plane_table.hpp), and a cell below a node on it knows its side.
+// Which planes are one is settled for all blockers before the first split
+// (DistinctPlanes), so the tree does not depend on the order of the walk.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -42,36 +46,73 @@ class BspBuilder {
   explicit BspBuilder(VisibilityStructure<K, n>& s) : s_(s) {}
 
   // `given[p]`, when present, is admitted_blockers(s, p, s.stats), already
-  // computed (and counted) by the caller.
-  void build(std::vector<std::vector<AdmittedBlocker<K, n>>> given = {}) {
-    for (std::uint32_t p = 0; p < s_.shaft.pieces.size(); ++p) {
+  // computed (and counted) by the caller. Depth-first: a leaf takes the
+  // blockers in order and each visible part of it goes on to the next, so a
+  // leaf is done (occluded, or visible after the last blocker) long before
+  // the tree is. `done(p, id)` is told each done leaf; when it returns true
+  // the build stops there, with the tree unfinished, and build returns
+  // false.
+  template <class Done>
+  bool build(std::vector<std::vector<AdmittedBlocker<K, n>>> given, Done&& done) {
+    bool finished = true;
+    for (std::uint32_t p = 0; p < s_.shaft.pieces.size() && finished; ++p) {
       s_.roots.push_back(add_leaf(s_.shaft.pieces[p].cone, none));
-      std::vector<std::uint32_t> frontier{s_.roots.back()};
-      auto blockers = p < given.size() ? std::move(given[p]) : admitted_blockers<K, n>(s_, p, s_.stats);
-      // Once no visible leaf is left, later occluders have nothing to split.
-      for (std::size_t k = 0; k < blockers.size() && !frontier.empty(); ++k)
-        frontier = insert_blocker(p, blockers[k], frontier);
+      const auto blockers = p < given.size() ? std::move(given[p]) : admitted_blockers<K, n>(s_, p, s_.stats);
+      finished = build_piece(p, blockers, done);
     }
     count_nodes(s_);
+    return finished;
   }
 
  private:
   using Admitted = AdmittedBlocker<K, n>;
 
-  std::vector<std::uint32_t> insert_blocker(std::uint32_t p, const Admitted& a,
-                                            const std::vector<std::uint32_t>& frontier) {
+  template <class Done>
+  bool build_piece(std::uint32_t p, const std::vector<Admitted>& blockers, Done& done) {
+    std::vector<std::vector<SamePlane>> refs;
+    for (const auto& a : blockers) {
+      refs.emplace_back();
+      for (const auto& h : a.blocker.planes) refs.back().push_back(distinct_.resolve(h));
+    }
+    stored_.resize(distinct_.size());
+    std::vector<std::pair<std::uint32_t, std::size_t>> todo;
+    if (s_.nodes[s_.roots.back()].label == Label::Visible) todo.emplace_back(s_.roots.back(), 0);
+    while (!todo.empty()) {
+      const auto [leaf, k] = todo.back();
+      todo.pop_back();
+      if (k == blockers.size()) {
+        if (done(p, leaf)) return false;
+        continue;
+      }
+      select(p, blockers[k], refs[k]);
+      const std::size_t first = s_.nodes.size();
+      insert(leaf);
+      const auto occluded = [this](std::size_t id) {
+        return s_.nodes[id].leaf() && s_.nodes[id].label == Label::Occluded;
+      };
+      if (occluded(leaf) && done(p, leaf)) return false;
+      for (std::size_t id = first; id < s_.nodes.size(); ++id)
+        if (occluded(id) && done(p, std::uint32_t(id))) return false;
+      for (auto it = visible_.rbegin(); it != visible_.rend(); ++it) todo.emplace_back(*it, k + 1);
+    }
+    return true;
+  }
+
+  void select(std::uint32_t p, const Admitted& a, const std::vector<SamePlane>& refs) {
     blocker_ = &a.blocker;
     piece_ = p;
     occluder_ = a.occluder;
-    same_.clear();
-    index_.clear();
-    for (const auto& h : a.blocker.planes) {
-      same_.push_back(table_.find(h));
-      index_.push_back(same_.back() ? std::int32_t(same_.back()->index) : -1);
-    }
+    refs_ = &refs;
     visible_.clear();
-    for (std::uint32_t leaf : frontier) insert(leaf);
-    return visible_;
+  }
+
+  // Where the class of the current blocker's plane k is stored in s_.planes
+  // (nullopt before its first node), with the sign of plane k against it.
+  std::optional<SamePlane> stored(std::size_t k) const {
+    const SamePlane& r = (*refs_)[k];
+    const Stored& at = stored_[r.index];
+    if (at.index < 0) return std::nullopt;
+    return SamePlane{std::uint32_t(at.index), r.sign * at.sign};
   }
 
   // The side of plane g that the cell of `leaf` lies on, when an ancestor
@@ -87,8 +128,8 @@ class BspBuilder {
   // dimensional cell on the closed positive side of a plane has a vertex
   // strictly on it, so a known side gives the answer without signs.
   Sides sides(const Cell& c, const Blocker<K, n>& b, std::size_t k, std::uint32_t leaf) const {
-    if (leaf != none && same_[k])
-      if (const int t = known_side(leaf, same_[k]->index) * same_[k]->sign) return Sides{t > 0, t < 0, true};
+    if (const auto same = leaf != none ? stored(k) : std::nullopt)
+      if (const int t = known_side(leaf, same->index) * same->sign) return Sides{t > 0, t < 0, true};
     return strict_sides<K, line_space_dim<n>>(b.planes[k], c.vertices());
   }
 
@@ -192,9 +233,13 @@ class BspBuilder {
   // The hyperplane that the blocker's plane k is stored as, and whether it
   // is stored with the opposite orientation.
   const LineVec<K, n>& plane_vec(std::size_t k) const {
-    return same_[k] ? s_.planes[same_[k]->index] : blocker_->planes[k];
+    const auto same = stored(k);
+    return same ? s_.planes[same->index] : blocker_->planes[k];
   }
-  bool flipped(std::size_t k) const { return same_[k] && same_[k]->sign < 0; }
+  bool flipped(std::size_t k) const {
+    const auto same = stored(k);
+    return same && same->sign < 0;
+  }
 
   // Make `leaf` an inner node on the step's plane, with the step's parts as
   // children (an empty leaf for a missing part); returns the children on
@@ -222,21 +267,30 @@ class BspBuilder {
     return id;
   }
 
+  // Stores plane k's class at its first node, as plane k itself.
   std::int32_t plane_index(std::size_t k) {
-    if (index_[k] < 0) {
-      index_[k] = static_cast<std::int32_t>(s_.planes.size());
+    const SamePlane& r = (*refs_)[k];
+    Stored& at = stored_[r.index];
+    if (at.index < 0) {
+      at = {static_cast<std::int32_t>(s_.planes.size()), r.sign};
       s_.planes.push_back(blocker_->planes[k]);
       s_.sources.push_back({piece_, occluder_, blocker_->ids[k]});
-      table_.add(std::uint32_t(index_[k]), blocker_->planes[k]);
     }
-    return index_[k];
+    return at.index;
   }
+
+  // A class of equal planes in s_.planes: its index (-1 before its first
+  // node) and the sign of the stored plane against the class's first member.
+  struct Stored {
+    std::int32_t index = -1;
+    int sign = 1;
+  };
 
   VisibilityStructure<K, n>& s_;
   const Blocker<K, n>* blocker_ = nullptr;
-  std::vector<std::int32_t> index_;             // the current blocker's planes in s_.planes, or -1
-  std::vector<std::optional<SamePlane>> same_;  // ... when a stored plane equals them
-  PlaneTable<K, line_space_dim<n>> table_;
+  const std::vector<SamePlane>* refs_ = nullptr;  // the current blocker's planes' classes
+  DistinctPlanes<K, line_space_dim<n>> distinct_;
+  std::vector<Stored> stored_;         // by class
   std::vector<std::uint32_t> parent_;  // by node id
   std::uint32_t piece_ = 0, occluder_ = 0;
   std::vector<std::uint32_t> visible_;
@@ -275,7 +329,18 @@ VisibilityStructure<K, n> visibility_input(const std::vector<Point<n>>& a, const
 // is admitted_blockers(s, p, s.stats), already computed and counted.
 template <class K, std::size_t n>
 void build_tree(VisibilityStructure<K, n>& s, std::vector<std::vector<AdmittedBlocker<K, n>>> blockers = {}) {
-  detail::BspBuilder<K, n>(s).build(std::move(blockers));
+  detail::BspBuilder<K, n>(s).build(std::move(blockers), [](std::uint32_t, std::uint32_t) { return false; });
+}
+
+// The same build, told each leaf as soon as it is done: done(piece, node
+// id) is called on every occluded leaf and on every visible leaf that has
+// taken the last blocker, and returning true stops the build. Returns
+// whether the tree was finished; an unfinished one is only good for what
+// `done` learnt from its leaves (the lazy query, visibility.hpp).
+template <class K, std::size_t n, class Done>
+bool build_tree_until(VisibilityStructure<K, n>& s, std::vector<std::vector<AdmittedBlocker<K, n>>> blockers,
+                      Done&& done) {
+  return detail::BspBuilder<K, n>(s).build(std::move(blockers), done);
 }
 
 template <class K, std::size_t n>

@@ -119,4 +119,27 @@ class PlaneTable {
   std::unordered_map<std::uint64_t, std::vector<Entry>> buckets_;
 };
 
+// The distinct hyperplanes among all the blockers' planes, each class named
+// by its first member. The builder (build.hpp) resolves every blocker's
+// planes once, before any split, so which planes count as one does not
+// depend on the order in which the tree's leaves are visited.
+template <class K, std::size_t D>
+class DistinctPlanes {
+ public:
+  using Vec = typename K::template Vec<D>;
+
+  // h = sign * (the class's first member), times a positive factor.
+  SamePlane resolve(const Vec& h) {
+    if (const auto same = table_.find(h)) return *same;
+    table_.add(count_, h);
+    return {count_++, 1};
+  }
+
+  std::size_t size() const { return count_; }
+
+ private:
+  PlaneTable<K, D> table_;
+  std::uint32_t count_ = 0;
+};
+
 }  // namespace nvis

@@ -128,21 +128,40 @@ std::optional<Segment<n>> aimed_occluded_witness(const VisibilityStructure<K, n>
 
 }  // namespace detail
 
-// Requires the leaf cells (kept by the builder, or rebuild_cells()).
-// Whether the occluded label is in the answer is decided in the n-space
-// (blocked.hpp, exact for every n); the leaves give its witness, and decide
-// the visible label. A label proven present (blocked.hpp, or
-// Reality::Real) for which no leaf gave a witness is in the answer without
-// one: its real lines lie in slivers that no line with double end points
-// was found in.
+namespace detail {
+
+// What the lazy query learns from the leaves of a tree while it is built
+// (build_tree_until): a witness from the first done visible leaf that the
+// double candidates find one in, and from the first occluded one when the
+// occluded label is in the answer. Once both labels it needs have
+// witnesses the answer is settled and the build stops; what the pre-pass
+// found counts from the start.
 template <class K, std::size_t n>
-VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_depth = 3) {
-  std::optional<Segment<n>> found[2];
-  const bool occluded = occluded_has_measure<K, n>(s);
+struct EarlyLeaves {
+  const VisibilityStructure<K, n>& s;
+  bool occluded;  // blocked.hpp
+  std::optional<Segment<n>> visible, occluded_line;
+
+  bool operator()(std::uint32_t p, std::uint32_t id) {
+    const bool vis = s.nodes[id].label == Label::Visible;
+    auto& found = vis ? visible : occluded_line;
+    if (!found && (vis || occluded)) found = witness_line<K, n>(*s.cells[id], s.shaft, s.shaft.pieces[p]);
+    return visible && (occluded_line || !occluded);
+  }
+};
+
+// visibility(s) below, told whether the occluded label is in the answer
+// and the witnesses already known (exactly checked lines, from the pre-pass
+// or the build's done leaves).
+template <class K, std::size_t n>
+VisibilityAnswer<n> decide(const VisibilityStructure<K, n>& s, bool occluded,
+                           std::optional<Segment<n>> visible_line, std::optional<Segment<n>> occluded_line,
+                           int refine_depth) {
+  std::optional<Segment<n>> found[2] = {visible_line, occluded ? occluded_line : std::nullopt};
   bool real[2] = {false, occluded}, undecided[2] = {false, false};
-  std::optional<detail::BalanceFrame<n>> frame;
-  const auto frame_of = [&]() -> const detail::BalanceFrame<n>& {
-    if (!frame) frame = detail::balance_frame<n>(s.shaft.A.vertices, s.shaft.B.vertices);
+  std::optional<BalanceFrame<n>> frame;
+  const auto frame_of = [&]() -> const BalanceFrame<n>& {
+    if (!frame) frame = balance_frame<n>(s.shaft.A.vertices, s.shaft.B.vertices);
     return *frame;
   };
   // First pass: cheap witnesses only; second: proofs for the labels without.
@@ -156,13 +175,13 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
           found[l] = witness_line<K, n>(cell, s.shaft, piece);
           return;
         }
-        detail::Reality r = detail::reality<K, n>(cell, s.shaft, piece, refine_depth, found[l]);
-        if (r == detail::Reality::Real || r == detail::Reality::Undecided)
-          r = detail::dear_witness<K, n>(cell, s.shaft, piece, frame_of, r, found[l]);
-        real[l] = real[l] || r == detail::Reality::Real;
-        undecided[l] = undecided[l] || r == detail::Reality::Undecided;
+        Reality r = reality<K, n>(cell, s.shaft, piece, refine_depth, found[l]);
+        if (r == Reality::Real || r == Reality::Undecided)
+          r = dear_witness<K, n>(cell, s.shaft, piece, frame_of, r, found[l]);
+        real[l] = real[l] || r == Reality::Real;
+        undecided[l] = undecided[l] || r == Reality::Undecided;
       });
-  if (!found[1] && occluded) found[1] = detail::aimed_occluded_witness<K, n>(s);
+  if (!found[1] && occluded) found[1] = aimed_occluded_witness<K, n>(s);
   if (!found[0] && !real[0] && undecided[0])
     throw Error("visibility.undecided",
                 "a visible cell could be neither shown to hold real lines nor shown to hold none");
@@ -174,12 +193,27 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
   return out;
 }
 
+}  // namespace detail
+
+// Requires the leaf cells (kept by the builder, or rebuild_cells()).
+// Whether the occluded label is in the answer is decided in the n-space
+// (blocked.hpp, exact for every n); the leaves give its witness, and decide
+// the visible label. A label proven present (blocked.hpp, or
+// Reality::Real) for which no leaf gave a witness is in the answer without
+// one: its real lines lie in slivers that no line with double end points
+// was found in.
+template <class K, std::size_t n>
+VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_depth = 3) {
+  return detail::decide<K, n>(s, occluded_has_measure<K, n>(s), std::nullopt, std::nullopt, refine_depth);
+}
+
 // The query from scratch. Lazy: the sampled pre-pass (sampled.hpp) answers
 // `partial` without a tree when two of its lines prove it, and `full` when
 // it found a visible line and no occluder blocks lines of positive measure
-// (blocked.hpp); otherwise the tree is built from the same admitted
-// blockers and decides, as visibility(build_visibility(a, b, occluders))
-// does.
+// (blocked.hpp). Otherwise the tree is built from the same admitted
+// blockers, depth-first, and the build stops as soon as its done leaves
+// give the witnesses the answer needs (EarlyLeaves); a tree built to the
+// end decides as visibility(build_visibility(a, b, occluders)) does.
 template <class K, std::size_t n>
 VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                const std::vector<std::vector<Point<n>>>& occluders) {
@@ -187,9 +221,14 @@ VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector
   auto blockers = admitted_per_piece<K, n>(s, s.stats);
   const SampledWitnesses<n> w = sampled_witnesses<K, n>(s, blockers);
   if (w.partial()) return {Visibility::Partial, w.visible, w.occluded};
-  if (w.visible && !occluded_has_measure<K, n>(s)) return {Visibility::Full, w.visible, std::nullopt};
-  build_tree<K, n>(s, std::move(blockers));
-  return visibility(s);
+  const bool occluded = occluded_has_measure<K, n>(s);
+  if (w.visible && !occluded) return {Visibility::Full, w.visible, std::nullopt};
+  detail::EarlyLeaves<K, n> early{s, occluded, w.visible, w.occluded};
+  if (!build_tree_until<K, n>(s, std::move(blockers), early)) {
+    if (!occluded) return {Visibility::Full, early.visible, std::nullopt};
+    return {Visibility::Partial, early.visible, early.occluded_line};
+  }
+  return detail::decide<K, n>(s, occluded, early.visible, early.occluded_line, 3);
 }
 
 }  // namespace nvis
