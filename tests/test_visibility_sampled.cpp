@@ -3,7 +3,7 @@
 // knows nothing of the line space, and Filtered and Exact prove the same
 // witnesses; random and grid-degenerate scenes (occluders touching A or B,
 // lying in their hyperplanes, sharing edges), n = 2..5. When it does not
-// answer, the lazy query gives the full build's answer and witnesses.
+// answer, the lazy query gives the full build's answer, with judged witnesses.
 #include <catch2/catch.hpp>
 #include <string>
 #include <utility>
@@ -96,7 +96,8 @@ std::pair<std::optional<VisibilityAnswer<n>>, std::string> full_answer(const Sce
 // One scene: Filtered and Exact pre-passes agree exactly; an answer is
 // `partial` for the full BSP (kernel K) and its witnesses are judged; the
 // lazy query gives the pre-pass's answer, or else the BSP's. The BSP may
-// fail with visibility.undecided where the pre-pass proves `partial`.
+// fail with visibility.undecided where the pre-pass proves `partial`, or
+// where the lazy query's depth-first build finds witnesses.
 template <class K, std::size_t n>
 void check_scene(const Scene<n>& sc, Tally& t) {
   std::optional<SampledWitnesses<n>> f, e;
@@ -135,20 +136,19 @@ void check_scene(const Scene<n>& sc, Tally& t) {
     CHECK(same<n>(lazy->occluded, f->occluded));
     return;
   }
-  CHECK(lazy_rule == full_rule);
-  if (!full) return;
-  REQUIRE(lazy);
+  // The lazy query knows at least what the tree's decision does (the
+  // pre-pass's lines and its done leaves' witnesses): it fails only where
+  // that fails, and may settle a scene that leaves undecided.
+  if (!lazy) CHECK(lazy_rule == full_rule);
+  if (!lazy || !full) return;
   CHECK(lazy->visibility == full->visibility);
-  // A `full` proven without the tree (blocked.hpp) keeps the pre-pass's
-  // visible line, which need not be the tree's: both are judged.
-  CHECK(lazy->visible.has_value() == full->visible.has_value());
-  CHECK(lazy->occluded.has_value() == full->occluded.has_value());
+  // Its witnesses come from the pre-pass or from the first done leaves of
+  // its depth-first build, so need not be the tree's: each is judged, and
+  // it has one wherever the tree has.
+  if (full->visible) CHECK(lazy->visible.has_value());
+  if (full->occluded) CHECK(lazy->occluded.has_value());
   if (lazy->visible) CHECK(judge_line<n>(*lazy->visible, sc) == 0);
   if (lazy->occluded) CHECK(judge_line<n>(*lazy->occluded, sc) == 1);
-  if (lazy->visibility != Visibility::Full || !f->visible) {
-    CHECK(same<n>(lazy->visible, full->visible));
-    CHECK(same<n>(lazy->occluded, full->occluded));
-  }
   // A one-sided proof never contradicts the tree.
   if (f->visible) CHECK(full->visibility != Visibility::None);
   if (f->occluded) CHECK(full->visibility != Visibility::Full);

@@ -8,7 +8,9 @@
 // skipping uncut cells, pruning). Double is counted where it differs or
 // gives a witness the judge rejects. The lazy pre-pass of the `visible`
 // query (sampled.hpp) must prove the same witnesses in Filtered and Exact,
-// judged right, and never contradict the tree.
+// judged right, and never contradict the tree; the from-scratch query
+// (pre-pass, then a depth-first build that stops at its first telling
+// leaves) must give the tree's answer in both, with judged witnesses.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -204,6 +206,43 @@ void check_sampled(Report& rep, const SceneInput<n>& in, const VisOutcome<Exact,
     rep.fail(check, "the pre-pass contradicts the tree's " + std::string(to_string(v)) + " on " + desc);
 }
 
+// The from-scratch query, `nvis query` `visible` (visibility.hpp): the
+// tree's answer, in Filtered and Exact alike, where the tree decides; its
+// witnesses may come from other leaves than the tree's, so they are judged.
+// It knows at least what the tree does, so it fails only where that fails.
+template <std::size_t n>
+void check_lazy_query(Report& rep, const SceneInput<n>& in, const VisOutcome<Exact, n>& e,
+                      const std::string& desc) {
+  if (!e.s) return;
+  const std::string check = named<n>("visibility/lazy");
+  rep.ran(check);
+  const auto lazy = [&]<class K>(K) {
+    VisOutcome<K, n> out;
+    try {
+      out.answer = visibility<K, n>(in.a.pts, in.b.pts, occluder_points<n>(in));
+    } catch (const Error& err) {
+      out.rule = err.rule();
+    }
+    return out;
+  };
+  const auto le = lazy(Exact{});
+  const auto lf = lazy(Filtered{});
+  if (le.rule != lf.rule || (le.answer && lf.answer->visibility != le.answer->visibility))
+    return rep.fail(check, "Filtered and Exact lazy queries differ on " + desc);
+  if (!le.answer) {
+    if (le.rule != e.rule)
+      rep.fail(check, "the lazy query fails (" + le.rule + ") where the tree does not on " + desc);
+    return;
+  }
+  if (!e.answer) return rep.ran(check + "/settled_undecided");
+  if (le.answer->visibility != e.answer->visibility)
+    rep.fail(check, "the lazy query answers " + std::string(to_string(le.answer->visibility)) +
+                        ", the tree " + std::string(to_string(e.answer->visibility)) + " on " + desc);
+  if (!witnesses_hold(le, e) || !witnesses_hold(lf, e)) rep.fail(check, "a lazy witness is wrong on " + desc);
+  if ((e.answer->visible && !le.answer->visible) || (e.answer->occluded && !le.answer->occluded))
+    rep.fail(check, "the lazy query lacks a witness the tree has on " + desc);
+}
+
 template <std::size_t n>
 void check_visibility(Source& src, Report& rep, const Pool<n>& pool) {
   const SceneInput<n> in = random_scene<n>(src, pool);
@@ -223,6 +262,7 @@ void check_visibility(Source& src, Report& rep, const Pool<n>& pool) {
                                outcome_name<n>(f.rule, f.answer) + ") on " + desc);
   check_double_visibility<n>(rep, in, o, e);
   check_sampled<n>(rep, in, e, desc);
+  check_lazy_query<n>(rep, in, e, desc);
   if (!e.answer) return rep.ran(check + "/" + e.rule);
   rep.ran(check + "/" + std::string(to_string(e.answer->visibility)));
   if (f.answer->visibility != e.answer->visibility)
