@@ -22,6 +22,7 @@
 // (DistinctPlanes), so the tree does not depend on the order of the walk.
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -69,12 +70,19 @@ class BspBuilder {
 
   template <class Done>
   bool build_piece(std::uint32_t p, const std::vector<Admitted>& blockers, Done& done) {
-    std::vector<std::vector<SamePlane>> refs;
-    for (const auto& a : blockers) {
-      refs.emplace_back();
-      for (const auto& h : a.blocker.planes) refs.back().push_back(distinct_.resolve(h));
-    }
-    stored_.resize(distinct_.size());
+    // Blockers are resolved in their order, each when a leaf first reaches
+    // it, so every walk resolves the same planes alike, and blockers that no
+    // leaf reaches (all occluded before) cost no exact plane key. A deque:
+    // select() keeps a pointer to an element while later ones are added.
+    std::deque<std::vector<SamePlane>> refs;
+    const auto resolved = [&](std::size_t k) -> const std::vector<SamePlane>& {
+      for (; refs.size() <= k; stored_.resize(distinct_.size())) {
+        refs.emplace_back();
+        for (const auto& h : blockers[refs.size() - 1].blocker.planes)
+          refs.back().push_back(distinct_.resolve(h));
+      }
+      return refs[k];
+    };
     std::vector<std::pair<std::uint32_t, std::size_t>> todo;
     if (s_.nodes[s_.roots.back()].label == Label::Visible) todo.emplace_back(s_.roots.back(), 0);
     while (!todo.empty()) {
@@ -84,7 +92,7 @@ class BspBuilder {
         if (done(p, leaf)) return false;
         continue;
       }
-      select(p, blockers[k], refs[k]);
+      select(p, blockers[k], resolved(k));
       const std::size_t first = s_.nodes.size();
       insert(leaf);
       const auto occluded = [this](std::size_t id) {
