@@ -56,8 +56,7 @@ const char* family_name(int family) {
 }
 
 template <class K>
-HiddenRow measure(const std::vector<gen::Triangle>& occ, double budget) {
-  HiddenRow row;
+void measure_into(HiddenRow& row, const std::vector<gen::Triangle>& occ, double budget) {
   const auto a = gen::unit_square(0), b = gen::unit_square(1);
   std::size_t runs = 0;
   Visibility lazy = Visibility::Full, full = Visibility::Full;
@@ -71,6 +70,17 @@ HiddenRow measure(const std::vector<gen::Triangle>& occ, double budget) {
       lazy == full ? std::string(to_string(full))
                    : "lazy " + std::string(to_string(lazy)) + " != full " + std::string(to_string(full));
   std::snprintf(row.verdict, sizeof row.verdict, "%s", v.c_str());
+}
+
+// A row, or its error's rule (Double's rounding can make a hull collapse).
+template <class K>
+HiddenRow measure(const std::vector<gen::Triangle>& occ, double budget) {
+  HiddenRow row;
+  try {
+    measure_into<K>(row, occ, budget);
+  } catch (const Error& e) {
+    std::snprintf(row.verdict, sizeof row.verdict, "error `%s`", e.rule().c_str());
+  }
   return row;
 }
 

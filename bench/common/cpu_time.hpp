@@ -55,9 +55,11 @@ double cpu_per_call(F f, double spend, std::size_t& runs) {
 
 inline std::string time_text(double seconds) {
   char buf[32];
-  if (seconds >= 1)
+  // Thresholds just below 1 s and 1 ms, so that 999.7 us prints as 1 ms,
+  // not as "1e+03 us".
+  if (seconds >= 0.9995)
     std::snprintf(buf, sizeof buf, "%.2f s", seconds);
-  else if (seconds >= 1e-3)
+  else if (seconds >= 0.9995e-3)
     std::snprintf(buf, sizeof buf, "%.3g ms", seconds * 1e3);
   else
     std::snprintf(buf, sizeof buf, "%.3g us", seconds * 1e6);
