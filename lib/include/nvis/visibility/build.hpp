@@ -18,8 +18,9 @@
 // hold no real line (grassmann.hpp) become empty leaves and are never split
 // again. A hyperplane shared by several occluders (a common edge) is stored
 // once (plane_table.hpp), and a cell below a node on it knows its side.
-// Which planes are one is settled for all blockers before the first split
-// (DistinctPlanes), so the tree does not depend on the order of the walk.
+// Which planes are one is settled blocker by blocker, in the blockers'
+// order (DistinctPlanes), so the tree does not depend on the order of the
+// walk.
 #include <cstddef>
 #include <cstdint>
 #include <deque>

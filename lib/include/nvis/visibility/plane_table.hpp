@@ -120,9 +120,9 @@ class PlaneTable {
 };
 
 // The distinct hyperplanes among all the blockers' planes, each class named
-// by its first member. The builder (build.hpp) resolves every blocker's
-// planes once, before any split, so which planes count as one does not
-// depend on the order in which the tree's leaves are visited.
+// by its first member. The builder (build.hpp) resolves each blocker's
+// planes once, in the blockers' order, so which planes count as one does
+// not depend on the order in which the tree's leaves are visited.
 template <class K, std::size_t D>
 class DistinctPlanes {
  public:
