@@ -10,7 +10,9 @@
 // query and the tree's decision agree, in Filtered and Exact, and every
 // witness passes the exact segment judge.
 #include <catch2/catch.hpp>
+#include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "generators/walls.hpp"
@@ -83,4 +85,16 @@ TEST_CASE("the lazy query stops the build once its leaves settle a partial scene
   REQUIRE(early.occluded_line);
   CHECK(vis_test::judge<Exact, 3>(early.visible->a, early.visible->b, full.occluders) == 0);
   CHECK(vis_test::judge<Exact, 3>(early.occluded_line->a, early.occluded_line->b, full.occluders) == 1);
+}
+
+// The depth-first walk builds the trees the breadth-first build of 2942bef
+// built (its inner node counts on these scenes, measured then): the plane
+// classes are settled in the blockers' order, not in the walk's.
+TEST_CASE("the depth-first build makes the breadth-first build's trees") {
+  const auto a = gen::unit_square(0), b = gen::unit_square(1);
+  const std::pair<int, std::size_t> expected[] = {{2, 48}, {3, 186}, {4, 240}};
+  for (const auto& [g, inner] : expected) {
+    INFO("g = " << g);
+    CHECK(build_visibility<Filtered, 3>(a, b, gen::windowed_wall(g, 1.5 / g / 6)).stats.inner_nodes == inner);
+  }
 }

@@ -5,7 +5,7 @@
 // (make_blocker), or, with `cull`, when neither sign class of the blocker
 // can meet the piece's minimal polytope: some hyperplane has no vertex of
 // the polytope strictly on its positive side and some none strictly on its
-// negative side. Both the builder (build.hpp) and the lazy pre-pass
+// negative side. Both the builder (builder.hpp) and the lazy pre-pass
 // (sampled.hpp) start from this list, so they see the same occluders.
 #include <cstddef>
 #include <cstdint>

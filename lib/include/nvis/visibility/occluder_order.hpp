@@ -1,5 +1,5 @@
 #pragma once
-// The order in which the builder inserts occluders (build.hpp). Any order
+// The order in which the builder inserts occluders (builder.hpp). Any order
 // gives the same visible set P_AB - U P_ABOi (set union commutes), but not
 // the same tree: an occluder that closes much of the shaft early turns cells
 // into occluded leaves, which later occluders never split, so inserting the

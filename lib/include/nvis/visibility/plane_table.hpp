@@ -2,7 +2,7 @@
 // The distinct hyperplanes of a visibility structure, found up to a nonzero
 // factor. Neighbouring occluders share edges (the faces of one beam, collinear
 // edges along a row of beams), and a shared (n-2)-flat is one hyperplane of
-// the line space (Sect. 3.2). The builder (build.hpp) inserts it once: a
+// the line space (Sect. 3.2). The builder (builder.hpp) inserts it once: a
 // later occluder's copy reuses the node's plane, and a cell below that node
 // is known to lie on one side of it. Without this, every vertex born on the
 // hyperplane has a zero sign against the copy, which a filtered kernel can
@@ -15,7 +15,7 @@
 // the same for every positive multiple and for Filtered and Exact alike,
 // negated if need be so that its first nonzero coordinate is positive. So h,
 // -h and their multiples always share a key, every copy is found, and the
-// copies found (hence the known sides in build.hpp and the tree) depend on
+// copies found (hence the known sides in builder.hpp and the tree) depend on
 // exact values only. A key of rounded doubles did not: Filtered rounded its
 // interval, Exact its exact value, and a copy near a grid line fell in one
 // bucket with one kernel and in two with the other, so Filtered and Exact
@@ -120,7 +120,7 @@ class PlaneTable {
 };
 
 // The distinct hyperplanes among all the blockers' planes, each class named
-// by its first member. The builder (build.hpp) resolves each blocker's
+// by its first member. The builder (builder.hpp) resolves each blocker's
 // planes once, in the blockers' order, so which planes count as one does
 // not depend on the order in which the tree's leaves are visited.
 template <class K, std::size_t D>

@@ -109,12 +109,14 @@ bool bisect_quadric(const ExactLine3& p, const ExactLine3& r, F accept) {
 
 namespace nvis {
 
-// meets: points of both signs of q were found inside the cell (the proof of
-// grassmann.hpp). exact: a real line with rational coordinates was found
-// strictly inside it, a proof by example. witness: a line with double end
-// points strictly inside it, when one was found.
+// real: the cell is proven to hold real lines in a set of positive
+// measure, by points of both signs of q inside it (the argument of
+// grassmann.hpp) or by a real line with rational coordinates strictly
+// inside it (an example; its open neighbourhood in the cell meets the
+// Grassmannian in an open set). witness: a line with double end points
+// strictly inside the cell, when one was found.
 struct QuadricSearch {
-  bool meets = false, exact = false;
+  bool real = false;
   std::optional<Segment<3>> witness;
 };
 
@@ -143,10 +145,10 @@ QuadricSearch quadric_witness_line(const LineCone<K, 3>& cell, const Shaft<K, 3>
   for (const auto& x : cell.vertices()) vertices.push_back(K::exact(x));
   const auto [v, sum] = detail::balanced_vertices<3>(vertices, frame);
   const detail::SignedPoints s = detail::signed_points(v, sum);
-  QuadricSearch out{s.both(), false, std::nullopt};
+  QuadricSearch out{s.both(), std::nullopt};
   const auto accept = [&](const detail::ExactLine3& x) {
     const ExactVector<4> a = meet_point<Exact, 3>(x, ha), b = meet_point<Exact, 3>(x, hb);
-    out.exact = out.exact || detail::contains_exactly<K, 6>(cell, join<Exact, 3>(a, b));
+    out.real = out.real || detail::contains_exactly<K, 6>(cell, join<Exact, 3>(a, b));
     out.witness = detail::accepted<K, 3>(cell, detail::nearest_point<3>(a), detail::nearest_point<3>(b));
     return out.witness.has_value();
   };

@@ -107,7 +107,7 @@ Reality dear_witness(const LineCone<K, n>& cell, const Shaft<K, n>& shaft, const
     if constexpr (n == 3) {
       QuadricSearch q = quadric_witness_line<K>(cell, shaft, piece, frame());
       if ((witness = q.witness)) return Reality::Witnessed;
-      if (q.meets || q.exact) return Reality::Real;
+      if (q.real) return Reality::Real;
     }
   }
   return r;
