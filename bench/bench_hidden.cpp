@@ -4,8 +4,8 @@
 // walls of many triangles between two unit squares, their answers known by
 // construction (tests/generators/walls.hpp): a tiled wall (tiles sharing
 // edges), a staggered wall (tiles overlapping at random depths), a wall of
-// windows with wide plates behind (hidden only by the fusion of two
-// layers) and with narrow ones (partial, through oblique lines the
+// windows with wide, overlapping plates behind (hidden: a holed wall in
+// front of a closed layer) and with narrow ones (partial, through oblique lines the
 // pre-pass's samples miss). For g x g tiles, per kernel: the occluders and
 // how many the shaft admits, the full tree's inner nodes, the verdict, and
 // the CPU time of the lazy `visible` query (the from-scratch query of

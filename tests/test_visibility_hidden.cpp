@@ -1,13 +1,13 @@
-// Hidden polygon-to-polygon queries, the case the Haumont-Makinen-
-// Nirenstein anchor times separately (6.6 ms hidden against 4.3 ms
-// visible): walls of many triangles between A and B whose answers are known
-// by construction (tests/generators/walls.hpp). A tiled wall whose tiles
-// share edges, a staggered one whose tiles overlap at different depths, and
-// a wall of windows with plates behind them, answered `none` only through
-// the fusion of occluders at two depths; the same windows with narrow
-// plates are `partial`, a scene whose visible lines the pre-pass's samples
-// miss, so the lazy query finds them in its depth-first build. The lazy
-// query and the tree's decision agree, in Filtered and Exact, and every
+// Hidden polygon-to-polygon queries, the case the Haumont-Makinen-Nirenstein
+// anchor times separately (6.6 ms hidden against 4.3 ms visible): walls of
+// many triangles between A and B whose answers are known by construction
+// (tests/generators/walls.hpp). A tiled wall whose tiles share edges, a
+// staggered one whose tiles overlap at different depths, and a wall of windows
+// with wide plates behind them (the plates touch or overlap one another, so
+// the tree must fuse a holed wall with a layer behind it); the same windows
+// with narrow plates are `partial`, a scene whose visible lines the pre-pass's
+// samples miss, so the lazy query finds them in its depth-first build. The
+// lazy query and the tree's decision agree, in Filtered and Exact, and every
 // witness passes the exact segment judge.
 #include <catch2/catch.hpp>
 #include <cstddef>

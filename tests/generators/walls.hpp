@@ -57,13 +57,15 @@ inline std::vector<Triangle> staggered_wall(int g, double overlap, std::uint64_t
 }
 
 // A wall in z = 0.4 with a square window in each of its g x g tiles (the
-// tile's middle third), and behind each window, in z = 0.6, a plate
-// reaching `margin` beyond it on every side. A line through a window moves
-// at most 0.2 sideways before z = 0.6, so margins of 0.2 or more close the
-// shaft (hidden). With a margin of w/6 (w = 1.5/g the tile's width), lines
-// through a window's edge with a slope above 1.25/g miss its plate: for
-// g >= 3 some window inside the shaft admits such lines (partial); for g = 2
-// the windows lie too near the shaft's sides for lines that steep (hidden).
+// tile's middle third), and behind each window, in z = 0.6, a plate reaching
+// `margin` beyond it on every side. A line through a window moves at most 0.2
+// sideways before z = 0.6, so margins of 0.2 or more close the shaft (hidden;
+// with margins of w/3 or more the plates also cover their layer by themselves,
+// touching or overlapping one another). With a margin of w/6 (w = 1.5/g the
+// tile's width), lines through a window's edge with a slope above 1.25/g miss
+// its plate: for g >= 3 some window inside the shaft admits such lines
+// (partial); for g = 2 the windows lie too near the shaft's sides for lines
+// that steep (hidden).
 inline std::vector<Triangle> windowed_wall(int g, double margin) {
   std::vector<Triangle> out;
   const double w = 1.5 / g, a = w / 3;
