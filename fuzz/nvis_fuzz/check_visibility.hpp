@@ -40,18 +40,35 @@ std::vector<std::vector<Point<n>>> occluder_points(const SceneInput<n>& in) {
   return out;
 }
 
-template <class K, std::size_t n>
-VisOutcome<K, n> run_visibility(const SceneInput<n>& in, BuildOptions o) {
+// f(out) fills an outcome; an error leaves its rule, and an exception that
+// is no nvis::Error is recorded as "unexpected: ..." (a failure).
+template <class K, std::size_t n, class F>
+VisOutcome<K, n> outcome_of(F&& f) {
   VisOutcome<K, n> out;
   try {
-    out.s = build_visibility<K, n>(in.a.pts, in.b.pts, occluder_points<n>(in), o);
-    out.answer = visibility(*out.s);
+    f(out);
   } catch (const Error& e) {
     out.rule = e.rule();
   } catch (const std::exception& e) {
     out.rule = std::string("unexpected: ") + e.what();
   }
   return out;
+}
+
+template <class K, std::size_t n>
+VisOutcome<K, n> run_visibility(const SceneInput<n>& in, BuildOptions o) {
+  return outcome_of<K, n>([&](VisOutcome<K, n>& out) {
+    out.s = build_visibility<K, n>(in.a.pts, in.b.pts, occluder_points<n>(in), o);
+    out.answer = visibility(*out.s);
+  });
+}
+
+// The from-scratch query, with no structure kept.
+template <class K, std::size_t n>
+VisOutcome<K, n> run_lazy_query(const SceneInput<n>& in) {
+  return outcome_of<K, n>([&](VisOutcome<K, n>& out) {
+    out.answer = visibility<K, n>(in.a.pts, in.b.pts, occluder_points<n>(in));
+  });
 }
 
 // Whether the answer's witnesses are right: a visible one judged visible, an
@@ -216,17 +233,8 @@ void check_lazy_query(Report& rep, const SceneInput<n>& in, const VisOutcome<Exa
   if (!e.s) return;
   const std::string check = named<n>("visibility/lazy");
   rep.ran(check);
-  const auto lazy = [&]<class K>(K) {
-    VisOutcome<K, n> out;
-    try {
-      out.answer = visibility<K, n>(in.a.pts, in.b.pts, occluder_points<n>(in));
-    } catch (const Error& err) {
-      out.rule = err.rule();
-    }
-    return out;
-  };
-  const auto le = lazy(Exact{});
-  const auto lf = lazy(Filtered{});
+  const auto le = run_lazy_query<Exact, n>(in);
+  const auto lf = run_lazy_query<Filtered, n>(in);
   if (le.rule != lf.rule || (le.answer && lf.answer->visibility != le.answer->visibility))
     return rep.fail(check, "Filtered and Exact lazy queries differ on " + desc);
   if (!le.answer) {

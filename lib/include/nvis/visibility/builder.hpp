@@ -83,11 +83,16 @@ class BspBuilder {
       }
       return refs[k];
     };
-    std::vector<std::pair<std::uint32_t, std::size_t>> todo;
-    if (s_.nodes[s_.roots.back()].label == Label::Visible) todo.emplace_back(s_.roots.back(), 0);
-    while (!todo.empty()) {
-      const auto [leaf, k] = todo.back();
-      todo.pop_back();
+    // Leaves waiting for their next blocker, with its index: a stack, so
+    // the walk is depth-first.
+    std::vector<std::pair<std::uint32_t, std::size_t>> waiting;
+    if (s_.nodes[s_.roots.back()].label == Label::Visible) waiting.emplace_back(s_.roots.back(), 0);
+    const auto occluded = [this](std::size_t id) {
+      return s_.nodes[id].leaf() && s_.nodes[id].label == Label::Occluded;
+    };
+    while (!waiting.empty()) {
+      const auto [leaf, k] = waiting.back();
+      waiting.pop_back();
       if (k == blockers.size()) {
         if (done(p, leaf)) return false;
         continue;
@@ -95,13 +100,10 @@ class BspBuilder {
       select(p, blockers[k], resolved(k));
       const std::size_t first = s_.nodes.size();
       insert(leaf);
-      const auto occluded = [this](std::size_t id) {
-        return s_.nodes[id].leaf() && s_.nodes[id].label == Label::Occluded;
-      };
       if (occluded(leaf) && done(p, leaf)) return false;
       for (std::size_t id = first; id < s_.nodes.size(); ++id)
         if (occluded(id) && done(p, std::uint32_t(id))) return false;
-      for (auto it = visible_.rbegin(); it != visible_.rend(); ++it) todo.emplace_back(*it, k + 1);
+      for (auto it = visible_.rbegin(); it != visible_.rend(); ++it) waiting.emplace_back(*it, k + 1);
     }
     return true;
   }

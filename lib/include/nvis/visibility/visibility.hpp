@@ -17,6 +17,7 @@
 // blocked.hpp (sampled.hpp).
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -135,29 +136,37 @@ namespace detail {
 // double candidates find one in, and from the first occluded one when the
 // occluded label is in the answer. Once both labels it needs have
 // witnesses the answer is settled and the build stops; what the pre-pass
-// found counts from the start.
+// found counts from the start. `tried` lists the leaves whose candidates
+// found nothing, so that a finished tree's decision skips them.
 template <class K, std::size_t n>
 struct EarlyLeaves {
   const VisibilityStructure<K, n>& s;
   bool occluded;  // blocked.hpp
   std::optional<Segment<n>> visible, occluded_line;
+  std::vector<std::uint32_t> tried;
 
   bool operator()(std::uint32_t p, std::uint32_t id) {
     const bool vis = s.nodes[id].label == Label::Visible;
     auto& found = vis ? visible : occluded_line;
-    if (!found && (vis || occluded)) found = witness_line<K, n>(*s.cells[id], s.shaft, s.shaft.pieces[p]);
+    if (!found && (vis || occluded)) {
+      found = witness_line<K, n>(*s.cells[id], s.shaft, s.shaft.pieces[p]);
+      if (!found) tried.push_back(id);
+    }
     return visible && (occluded_line || !occluded);
   }
 };
 
-// visibility(s) below, told whether the occluded label is in the answer
-// and the witnesses already known (exactly checked lines, from the pre-pass
-// or the build's done leaves).
+// visibility(s) below, told whether the occluded label is in the answer,
+// the witnesses already known (exactly checked lines, from the pre-pass or
+// the build's done leaves) and the leaves whose double candidates already
+// failed (EarlyLeaves::tried; the first pass skips them).
 template <class K, std::size_t n>
 VisibilityAnswer<n> decide(const VisibilityStructure<K, n>& s, bool occluded,
                            std::optional<Segment<n>> visible_line, std::optional<Segment<n>> occluded_line,
-                           int refine_depth) {
+                           const std::vector<std::uint32_t>& tried, int refine_depth) {
   std::optional<Segment<n>> found[2] = {visible_line, occluded ? occluded_line : std::nullopt};
+  std::vector<bool> skip(s.nodes.size(), false);
+  for (const std::uint32_t id : tried) skip[id] = true;
   bool real[2] = {false, occluded}, undecided[2] = {false, false};
   std::optional<BalanceFrame<n>> frame;
   const auto frame_of = [&]() -> const BalanceFrame<n>& {
@@ -172,7 +181,7 @@ VisibilityAnswer<n> decide(const VisibilityStructure<K, n>& s, bool occluded,
         if (found[l] || (l == 1 && !occluded)) return;
         const auto& piece = s.shaft.pieces[p];
         if (pass == 0) {
-          found[l] = witness_line<K, n>(cell, s.shaft, piece);
+          if (!skip[id]) found[l] = witness_line<K, n>(cell, s.shaft, piece);
           return;
         }
         Reality r = reality<K, n>(cell, s.shaft, piece, refine_depth, found[l]);
@@ -204,7 +213,7 @@ VisibilityAnswer<n> decide(const VisibilityStructure<K, n>& s, bool occluded,
 // was found in.
 template <class K, std::size_t n>
 VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_depth = 3) {
-  return detail::decide<K, n>(s, occluded_has_measure<K, n>(s), std::nullopt, std::nullopt, refine_depth);
+  return detail::decide<K, n>(s, occluded_has_measure<K, n>(s), std::nullopt, std::nullopt, {}, refine_depth);
 }
 
 // The query from scratch. Lazy: the sampled pre-pass (sampled.hpp) answers
@@ -228,7 +237,7 @@ VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector
     if (!occluded) return {Visibility::Full, early.visible, std::nullopt};
     return {Visibility::Partial, early.visible, early.occluded_line};
   }
-  return detail::decide<K, n>(s, occluded, early.visible, early.occluded_line, 3);
+  return detail::decide<K, n>(s, occluded, early.visible, early.occluded_line, early.tried, 3);
 }
 
 }  // namespace nvis
