@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <utility>
 
 #include "nvis/algebra/products.hpp"
@@ -53,8 +54,8 @@ void row_wedge_term(std::array<T, binomial(M, G + 1)>& r, const std::array<T, bi
 }
 
 template <std::size_t M, std::size_t G, class T, std::size_t... I>
-std::array<T, binomial(M, G + 1)> wedge_row(const std::array<T, binomial(M, G)>& a, const std::array<T, M>& row,
-                                            std::index_sequence<I...>) {
+std::array<T, binomial(M, G + 1)> wedge_row(const std::array<T, binomial(M, G)>& a,
+                                            const std::array<T, M>& row, std::index_sequence<I...>) {
   std::array<T, binomial(M, G + 1)> r;
   (row_wedge_term<M, G, I>(r, a, row), ...);
   return r;
@@ -148,11 +149,65 @@ Sign column_filter(const std::array<std::array<double, N>, N>& rows) {
 
 }  // namespace detail
 
+namespace detail {
+
+// The row of `rows` that is a basis vector e_k with k < N - 1 (a direction
+// of the n-space, such as a face's off-plane point) while every other row
+// is an affine point, with that k; nullopt when there is no such row.
+template <std::size_t N>
+std::optional<std::pair<std::size_t, std::size_t>> basis_row(
+    const std::array<std::array<double, N>, N>& rows) {
+  std::optional<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (rows[i][N - 1] == 1.0) continue;
+    if (out || rows[i][N - 1] != 0.0) return std::nullopt;
+    std::size_t ones = 0, k = 0;
+    for (std::size_t j = 0; j + 1 < N; ++j) {
+      if (rows[i][j] == 1.0) {
+        ++ones;
+        k = j;
+      } else if (rows[i][j] != 0.0) {
+        return std::nullopt;
+      }
+    }
+    if (ones != 1) return std::nullopt;
+    out = std::pair{i, k};
+  }
+  return out;
+}
+
+// `rows` without row i and column k.
+template <std::size_t N>
+std::array<std::array<double, N - 1>, N - 1> minor_rows(const std::array<std::array<double, N>, N>& rows,
+                                                        std::size_t i, std::size_t k) {
+  std::array<std::array<double, N - 1>, N - 1> m;
+  for (std::size_t r = 0, mr = 0; r < N; ++r) {
+    if (r == i) continue;
+    for (std::size_t c = 0, mc = 0; c < N; ++c)
+      if (c != k) m[mr][mc++] = rows[r][c];
+    ++mr;
+  }
+  return m;
+}
+
+}  // namespace detail
+
 // Kernels that declare `determinant_filter` (Filtered) try the column filter
 // first; its answers are certain, so the kernel's own stages only see what
-// it leaves.
+// it leaves. A determinant with one row a basis vector e_k and the others
+// affine points (a face's off-plane point against points of the face) is
+// (-1)^(i+k) times its minor without that row i and column k, whose rows
+// are again affine points: the same sign from a smaller determinant that
+// the column filter can take, and whose exact zeros (the faces parallel to
+// e_k) are cheap to prove, instead of the full one in the kernel's stages.
 template <class K, std::size_t N>
 Sign orientation(const std::array<std::array<double, N>, N>& rows) {
+  if constexpr (N >= 3) {
+    if (const auto b = detail::basis_row<N>(rows)) {
+      const Sign s = orientation<K, N - 1>(detail::minor_rows<N>(rows, b->first, b->second));
+      return (b->first + b->second) % 2 == 0 ? s : -s;
+    }
+  }
   if constexpr (requires { K::determinant_filter; } && N >= 2) {
     if (detail::all_affine<N>(rows)) {
       const Sign s = detail::column_filter<N>(rows);
