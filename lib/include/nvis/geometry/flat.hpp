@@ -29,4 +29,34 @@ Sign side(const HPoint<n>& p, const HPoint<n>& q, const Flat<n>& f) {
   return f.orientation < 0 ? -s : s;
 }
 
+// Do the flats through the affine points f and through g coincide? Iff
+// every point of g lies on f's flat, i.e. with f's n - 1 points makes n
+// affinely dependent points: then every maximal minor of their differences
+// vanishes, and the minor without coordinate c is the orientation of the
+// points with coordinate c dropped, n affine points of the (n-1)-space.
+// Cheaper than comparing the flats' line-space hyperplanes, whose exact
+// values a filtered kernel must compute to see that they are parallel.
+template <class K, std::size_t n>
+bool same_flat(const std::array<HPoint<n>, n - 1>& f, const std::array<HPoint<n>, n - 1>& g) {
+  for (const auto& q : g)
+    for (std::size_t c = 0; c < n; ++c) {
+      std::array<std::array<double, n>, n> rows;
+      for (std::size_t i = 0; i < n; ++i) {
+        const HPoint<n>& p = i + 1 < n ? f[i] : q;
+        for (std::size_t j = 0, k = 0; j <= n; ++j)
+          if (j != c) rows[i][k++] = p[j];
+      }
+      if (orientation<K, n>(rows) != Sign::Zero) return false;
+    }
+  return true;
+}
+
+// Are all the points affine (last coordinate 1), as same_flat needs?
+template <std::size_t n>
+bool affine_points(const std::array<HPoint<n>, n - 1>& f) {
+  for (const auto& p : f)
+    if (p[n] != 1.0) return false;
+  return true;
+}
+
 }  // namespace nvis

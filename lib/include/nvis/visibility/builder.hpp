@@ -78,8 +78,9 @@ class BspBuilder {
     const auto resolved = [&](std::size_t k) -> const std::vector<SamePlane>& {
       for (; refs.size() <= k; stored_.resize(distinct_.size())) {
         refs.emplace_back();
-        for (const auto& h : blockers[refs.size() - 1].blocker.planes)
-          refs.back().push_back(distinct_.resolve(h));
+        const Admitted& a = blockers[refs.size() - 1];
+        for (std::size_t j = 0; j < a.blocker.planes.size(); ++j)
+          refs.back().push_back(distinct_.resolve(a.blocker.planes[j], flat_of(a, j)));
       }
       return refs[k];
     };
@@ -106,6 +107,15 @@ class BspBuilder {
       for (auto it = visible_.rbegin(); it != visible_.rend(); ++it) waiting.emplace_back(*it, k + 1);
     }
     return true;
+  }
+
+  // The flat that plane j of a is dual to, when it is one of the occluder's
+  // boundary flats through affine points (plane_table.hpp).
+  const FlatPoints<n>* flat_of(const Admitted& a, std::size_t j) const {
+    const auto& boundary = s_.occluders[a.occluder].boundary;
+    const std::uint32_t id = a.blocker.ids[j];
+    if (id >= boundary.size() || !affine_points<n>(boundary[id].points)) return nullptr;
+    return &boundary[id].points;
   }
 
   void select(std::uint32_t p, const Admitted& a, const std::vector<SamePlane>& refs) {
@@ -299,7 +309,7 @@ class BspBuilder {
   VisibilityStructure<K, n>& s_;
   const Blocker<K, n>* blocker_ = nullptr;
   const std::vector<SamePlane>* refs_ = nullptr;  // the current blocker's planes' classes
-  DistinctPlanes<K, line_space_dim<n>> distinct_;
+  DistinctPlanes<K, n> distinct_;
   std::vector<Stored> stored_;         // by class
   std::vector<std::uint32_t> parent_;  // by node id
   std::uint32_t piece_ = 0, occluder_ = 0;

@@ -8,21 +8,22 @@
 // hyperplane has a zero sign against the copy, which a filtered kernel can
 // only certify exactly.
 //
-// Candidates are looked up by a hash; equality is then decided exactly (every
-// 2x2 minor zero, and the factor's sign from the dot product), so a hash can
-// only miss a copy, never confuse two hyperplanes. A certified kernel hashes
-// the exact value: the primitive integer vector (exact_vector.hpp), which is
-// the same for every positive multiple and for Filtered and Exact alike,
-// negated if need be so that its first nonzero coordinate is positive. So h,
-// -h and their multiples always share a key, every copy is found, and the
-// copies found (hence the known sides in builder.hpp and the tree) depend on
-// exact values only. A key of rounded doubles did not: Filtered rounded its
-// interval, Exact its exact value, and a copy near a grid line fell in one
-// bucket with one kernel and in two with the other, so Filtered and Exact
-// built trees of different shapes (docs/fuzzing.md, finding 4;
-// tests/test_fuzz_found_visibility.cpp). The price is Filtered's exact value
-// of each occluder plane, evaluated once per blocker (docs/fuzzing.md gives
-// the measured cost). Double keeps the rounded key.
+// Candidates are looked up by a hash; equality is then decided exactly, so a
+// hash can only miss a copy, never confuse two hyperplanes. A certified
+// kernel's key is a function of the exact ray (plane_key.hpp), the same for
+// every multiple and for Filtered and Exact alike, so every copy is found,
+// and the copies found (hence the known sides in builder.hpp and the tree)
+// depend on exact values only. A key of rounded doubles did not: Filtered
+// rounded its interval, Exact its exact value, and a copy near a grid line
+// fell in one bucket with one kernel and in two with the other, so Filtered
+// and Exact built trees of different shapes (docs/fuzzing.md, finding 4;
+// tests/test_fuzz_found_visibility.cpp). Double keeps the rounded key.
+//
+// Two planes that are an occluder's boundary flats, through double points,
+// are the same iff one flat's points lie on the other (same_flat, flat.hpp):
+// small orientations of the points, where the planes' parallelism (every
+// 2x2 minor zero) needs their exact values. Most planes of a wall of tiles
+// are such copies (682 of 780 on a windowed wall of 640 triangles).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -32,8 +33,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include "nvis/kernels/exact_vector.hpp"
+#include "nvis/geometry/flat.hpp"
+#include "nvis/geometry/line_space.hpp"
 #include "nvis/kernels/sign.hpp"
+#include "nvis/visibility/plane_key.hpp"
 
 namespace nvis {
 
@@ -44,18 +47,27 @@ struct SamePlane {
   int sign = 1;
 };
 
-template <class K, std::size_t D>
+// The (n-2)-flat through these points, when a plane is known as one.
+template <std::size_t n>
+using FlatPoints = std::array<HPoint<n>, n - 1>;
+
+template <class K, std::size_t n>
 class PlaneTable {
  public:
+  static constexpr std::size_t D = line_space_dim<n>;
   using Vec = typename K::template Vec<D>;
 
-  void add(std::uint32_t index, const Vec& h) { buckets_[key(h)].push_back({index, h}); }
+  // `flat`, when given, is the flat h is dual to, through affine points.
+  void add(std::uint32_t index, const Vec& h, const FlatPoints<n>* flat = nullptr) {
+    buckets_[key(h)].push_back({index, h, flat ? std::optional(*flat) : std::nullopt});
+  }
 
-  std::optional<SamePlane> find(const Vec& h) const {
+  std::optional<SamePlane> find(const Vec& h, const FlatPoints<n>* flat = nullptr) const {
     const auto it = buckets_.find(key(h));
     if (it == buckets_.end()) return std::nullopt;
     for (const auto& e : it->second)
-      if (parallel(e.plane, h)) return SamePlane{e.index, to_int(K::sign_dot(e.plane, h))};
+      if ((e.flat && flat) ? same_flat<K, n>(*e.flat, *flat) : parallel(e.plane, h))
+        return SamePlane{e.index, to_int(K::sign_dot(e.plane, h))};
     return std::nullopt;
   }
 
@@ -63,6 +75,7 @@ class PlaneTable {
   struct Entry {
     std::uint32_t index;
     Vec plane;
+    std::optional<FlatPoints<n>> flat;
   };
 
   static bool parallel(const Vec& a, const Vec& b) {
@@ -81,24 +94,9 @@ class PlaneTable {
 
   static std::uint64_t key(const Vec& h) {
     if constexpr (K::certified)
-      return exact_key(K::exact(h));
+      return plane_key<K, D>(h);
     else
       return rounded_key(K::approx(h));
-  }
-
-  // FNV-1a over the limbs of the primitive vector, its sign fixed by the
-  // first nonzero coordinate (so the key of -h is that of h).
-  static std::uint64_t exact_key(const ExactVector<D>& v) {
-    int flip = 0;
-    for (std::size_t k = 0; k < D && flip == 0; ++k) flip = mpz_sgn(v[k].get_mpz_t());
-    std::uint64_t out = 1469598103934665603ull;
-    const auto mix = [&out](std::uint64_t x) { out = (out ^ x) * 1099511628211ull; };
-    for (std::size_t k = 0; k < D; ++k) {
-      const mpz_srcptr x = v[k].get_mpz_t();
-      mix(std::uint64_t(mpz_sgn(x) * flip + 1));
-      for (std::size_t l = 0; l < mpz_size(x); ++l) mix(std::uint64_t(mpz_getlimbn(x, mp_size_t(l))));
-    }
-    return out;
   }
 
   // The direction rounded to 2^-24 after scaling the largest component to
@@ -123,22 +121,23 @@ class PlaneTable {
 // by its first member. The builder (builder.hpp) resolves each blocker's
 // planes once, in the blockers' order, so which planes count as one does
 // not depend on the order in which the tree's leaves are visited.
-template <class K, std::size_t D>
+template <class K, std::size_t n>
 class DistinctPlanes {
  public:
-  using Vec = typename K::template Vec<D>;
+  using Vec = typename PlaneTable<K, n>::Vec;
 
-  // h = sign * (the class's first member), times a positive factor.
-  SamePlane resolve(const Vec& h) {
-    if (const auto same = table_.find(h)) return *same;
-    table_.add(count_, h);
+  // h = sign * (the class's first member), times a positive factor; `flat`
+  // as in PlaneTable::add.
+  SamePlane resolve(const Vec& h, const FlatPoints<n>* flat = nullptr) {
+    if (const auto same = table_.find(h, flat)) return *same;
+    table_.add(count_, h, flat);
     return {count_++, 1};
   }
 
   std::size_t size() const { return count_; }
 
  private:
-  PlaneTable<K, D> table_;
+  PlaneTable<K, n> table_;
   std::uint32_t count_ = 0;
 };
 
