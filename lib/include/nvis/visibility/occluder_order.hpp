@@ -9,6 +9,8 @@
 // decides nothing about visibility, so rounding can cost nodes, never
 // exactness.
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <numeric>
@@ -37,20 +39,64 @@ std::vector<Point<n>> sample_points(const std::vector<Point<n>>& vertices) {
   return out;
 }
 
-// The side of H_F that p lies on.
+// det(span of H_F, p) in doubles: affine in p, and its sign is the side of
+// H_F that p lies on (orientation<Double>'s).
 template <std::size_t n>
-Sign plane_side(const Face<n>& f, const Point<n>& p) {
+double plane_value(const Face<n>& f, const Point<n>& p) {
   std::array<HPoint<n>, n + 1> rows;
   for (std::size_t i = 0; i < n; ++i) rows[i] = f.span[i];
   rows[n] = homogeneous<n>(p);
-  return orientation<Double, n + 1>(rows);
+  return determinant<double, n + 1>(rows);
 }
 
-// Does the open segment (p, q) cross the relative interior of f?
+// The face's bounding box, grown by a margin far above the rounding of
+// crossing(): a segment whose crossing with H_F lies outside it misses the
+// face, and stabs() is not asked.
 template <std::size_t n>
-bool segment_hits(const Point<n>& p, const Point<n>& q, const Face<n>& f) {
-  const int sp = to_int(plane_side<n>(f, p)), sq = to_int(plane_side<n>(f, q));
-  return sp * sq < 0 && stabs<Double, n>(p, q, f) == Stab::Interior;
+std::array<Point<n>, 2> loose_box(const std::vector<Point<n>>& vertices) {
+  std::array<Point<n>, 2> box{vertices[0], vertices[0]};
+  for (const auto& v : vertices)
+    for (std::size_t k = 0; k < n; ++k) {
+      box[0][k] = std::fmin(box[0][k], v[k]);
+      box[1][k] = std::fmax(box[1][k], v[k]);
+    }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double m = 1e-6 * (box[1][k] - box[0][k]) + 1e-9 * std::fmax(1.0, std::fmax(-box[0][k], box[1][k]));
+    box[0][k] -= m;
+    box[1][k] += m;
+  }
+  return box;
+}
+
+// Is the point where segment (p, q) crosses H_F, at the plane values vp and
+// vq of opposite signs, inside the box?
+template <std::size_t n>
+bool crosses_in(const std::array<Point<n>, 2>& box, const Point<n>& p, const Point<n>& q, double vp, double vq) {
+  const double t = vp / (vp - vq);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = p[k] + t * (q[k] - p[k]);
+    if (!(x >= box[0][k] && x <= box[1][k])) return false;
+  }
+  return true;
+}
+
+// How many of the segments between the points pa and pb cross the relative
+// interior of f. Each point's side of H_F is computed once, and a segment
+// crossing H_F outside the face's box costs no stabs().
+template <std::size_t n>
+std::size_t crossings(const std::vector<Point<n>>& pa, const std::vector<Point<n>>& pb, const Face<n>& f) {
+  const auto box = loose_box<n>(f.vertices);
+  std::vector<double> va, vb;
+  for (const auto& p : pa) va.push_back(plane_value<n>(f, p));
+  for (const auto& q : pb) vb.push_back(plane_value<n>(f, q));
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    for (std::size_t j = 0; j < pb.size(); ++j) {
+      const int si = to_int(sign_of(va[i])), sj = to_int(sign_of(vb[j]));
+      if (pa[i] == pb[j] || si * sj >= 0 || !crosses_in<n>(box, pa[i], pb[j], va[i], vb[j])) continue;
+      out += stabs<Double, n>(pa[i], pb[j], f) == Stab::Interior;
+    }
+  return out;
 }
 
 }  // namespace detail
@@ -62,10 +108,7 @@ std::vector<std::uint32_t> occluder_order(const std::vector<Point<n>>& a, const 
                                           const std::vector<Face<n>>& occluders) {
   const auto pa = detail::sample_points<n>(a), pb = detail::sample_points<n>(b);
   std::vector<std::size_t> score(occluders.size(), 0);
-  for (std::size_t o = 0; o < occluders.size(); ++o)
-    for (const auto& p : pa)
-      for (const auto& q : pb)
-        if (p != q && detail::segment_hits<n>(p, q, occluders[o])) ++score[o];
+  for (std::size_t o = 0; o < occluders.size(); ++o) score[o] = detail::crossings<n>(pa, pb, occluders[o]);
   std::vector<std::uint32_t> order(occluders.size());
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(),
