@@ -14,7 +14,7 @@ file(GLOB NVIS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench
 foreach(src IN LISTS NVIS_BENCH_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE nvis::nvis benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE nvis::nvis nvis_instances benchmark::benchmark)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   nvis_warnings(${name})
 

@@ -23,6 +23,7 @@
 
 #include "common/cpu_time.hpp"
 #include "generators/walls.hpp"
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/visibility.hpp"
 

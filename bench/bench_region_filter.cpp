@@ -10,6 +10,7 @@
 
 #include <random>
 
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/build.hpp"
 #include "nvis/visibility/region.hpp"

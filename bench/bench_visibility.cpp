@@ -42,6 +42,7 @@
 
 #include "common/cpu_time.hpp"
 #include "generators/inputs.hpp"
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/region.hpp"
 #include "nvis/visibility/visibility.hpp"

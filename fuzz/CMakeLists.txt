@@ -6,7 +6,7 @@ target_include_directories(nvis_fuzz_checks INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(nvis_fuzz_checks INTERFACE nvis::nvis)
 
 add_executable(nvis-fuzz driver/nvis_fuzz.cpp)
-target_link_libraries(nvis-fuzz PRIVATE nvis_fuzz_checks)
+target_link_libraries(nvis-fuzz PRIVATE nvis_fuzz_checks nvis_instances)
 nvis_warnings(nvis-fuzz)
 
 # At most about a minute over all four dimensions (the time budget bounds it

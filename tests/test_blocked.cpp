@@ -6,6 +6,7 @@
 // blocked).
 #include <catch2/catch.hpp>
 
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/visibility.hpp"
 #include "test_visibility_scenes.hpp"

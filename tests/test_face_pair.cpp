@@ -2,10 +2,10 @@
 // and the cut of a face along the other's hyperplane, Exact as the judge and
 // Filtered required to agree.
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "face_pair_cases.hpp"
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/cone.hpp"
 #include "nvis/polytope/face_cut.hpp"
@@ -18,10 +18,13 @@ namespace {
 
 Configuration expected(Kind k) {
   switch (k) {
-    case Kind::Regular: return Configuration::Regular;
+    case Kind::Regular:
+      return Configuration::Regular;
     case Kind::BoundaryB:
-    case Kind::BoundaryBoth: return Configuration::Boundary;
-    default: return Configuration::Interior;
+    case Kind::BoundaryBoth:
+      return Configuration::Boundary;
+    default:
+      return Configuration::Interior;
   }
 }
 
@@ -87,7 +90,8 @@ void check_cut() {
     }
     const auto f = cut_face<Filtered, n>(A, hyperplane_covector<Filtered, n>(B));
     REQUIRE(f.positive->size() == cut.positive->size());
-    for (std::size_t i = 0; i < f.positive->size(); ++i) CHECK(Filtered::exact((*f.positive)[i]) == (*cut.positive)[i]);
+    for (std::size_t i = 0; i < f.positive->size(); ++i)
+      CHECK(Filtered::exact((*f.positive)[i]) == (*cut.positive)[i]);
   }
 }
 

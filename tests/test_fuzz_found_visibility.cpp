@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/visibility.hpp"
 #include "test_visibility_scenes.hpp"

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "nvis/geometry/line_space.hpp"
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
 

@@ -2,11 +2,11 @@
 // and every configuration, with the Exact kernel as the judge and Filtered
 // required to give identical cones.
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "face_pair_cases.hpp"
 #include "nvis/geometry/stabs.hpp"
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/lattice.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
@@ -20,10 +20,13 @@ namespace {
 
 Configuration expected(Kind k) {
   switch (k) {
-    case Kind::Regular: return Configuration::Regular;
+    case Kind::Regular:
+      return Configuration::Regular;
     case Kind::BoundaryB:
-    case Kind::BoundaryBoth: return Configuration::Boundary;
-    default: return Configuration::Interior;
+    case Kind::BoundaryBoth:
+      return Configuration::Boundary;
+    default:
+      return Configuration::Interior;
   }
 }
 
@@ -53,7 +56,8 @@ void check_property2(std::mt19937_64& rng, const Face<n>& A, const Face<n>& B,
                      const std::vector<LineCone<Exact, n>>& cones) {
   for (int k = 0; k < 60; ++k) {
     Point<n> p = face_point<n>(rng, A), q = face_point<n>(rng, B);
-    for (std::size_t i = 0; i < n; ++i) p[i] += rand_int(rng, -2, 2) / 8.0, q[i] += rand_int(rng, -2, 2) / 8.0;
+    for (std::size_t i = 0; i < n; ++i)
+      p[i] += rand_int(rng, -2, 2) / 8.0, q[i] += rand_int(rng, -2, 2) / 8.0;
     if (p == q || !in_some<n>(cones, line_vec<Exact, n>(homogeneous<n>(p), homogeneous<n>(q)))) continue;
     CHECK(stabs<Exact, n>(p, q, A) != Stab::Miss);
     CHECK(stabs<Exact, n>(p, q, B) != Stab::Miss);
@@ -174,20 +178,30 @@ std::vector<std::size_t> simplex_f_vector() {
 
 }  // namespace
 
-TEST_CASE("Definition 3 in n = 2", "[minimal]") { check_all_kinds<2>(iterations(10)); }
-TEST_CASE("Definition 3 in n = 3", "[minimal]") { check_all_kinds<3>(iterations(6)); }
-TEST_CASE("Definition 3 in n = 4", "[minimal]") { check_all_kinds<4>(iterations(2)); }
-TEST_CASE("Definition 3 in n = 5", "[minimal][slow]") { check_all_kinds<5>(iterations(1)); }
+TEST_CASE("Definition 3 in n = 2", "[minimal]") {
+  check_all_kinds<2>(iterations(10));
+}
+TEST_CASE("Definition 3 in n = 3", "[minimal]") {
+  check_all_kinds<3>(iterations(6));
+}
+TEST_CASE("Definition 3 in n = 4", "[minimal]") {
+  check_all_kinds<4>(iterations(2));
+}
+TEST_CASE("Definition 3 in n = 5", "[minimal][slow]") {
+  check_all_kinds<5>(iterations(1));
+}
 
 TEST_CASE("issue's f-vectors of two standard simplices, n = 3 and 4") {
   CHECK(simplex_f_vector<Filtered, 3>() == std::vector<std::size_t>{9, 30, 47, 36, 12});
   CHECK(simplex_f_vector<Exact, 3>() == std::vector<std::size_t>{9, 30, 47, 36, 12});
-  CHECK(simplex_f_vector<Filtered, 4>() == std::vector<std::size_t>{16, 108, 406, 940, 1392, 1316, 760, 240, 32});
+  CHECK(simplex_f_vector<Filtered, 4>() ==
+        std::vector<std::size_t>{16, 108, 406, 940, 1392, 1316, 760, 240, 32});
 }
 
 TEST_CASE("issue's f-vector of two standard 4-simplices", "[slow]") {
   CHECK(simplex_f_vector<Filtered, 5>() == std::vector<std::size_t>{25, 280, 1870, 8340, 26304, 60490, 102860,
-                                                                   129480, 119280, 78309, 34920, 9720, 1440, 80});
+                                                                    129480, 119280, 78309, 34920, 9720, 1440,
+                                                                    80});
 }
 
 namespace {
@@ -216,28 +230,32 @@ void check_overlap(const std::vector<Point<n>>& a, const std::vector<Point<n>>& 
 }  // namespace
 
 TEST_CASE("two triangles sharing an edge: two pointed parts") {
-  check_overlap<3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}}, Configuration::Boundary, 1, 2);
+  check_overlap<3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}},
+                   Configuration::Boundary, 1, 2);
   // Lines from near one end of the edge on A to near the other on B, both ways.
   const auto A = make_face<Exact, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
   const auto B = make_face<Exact, 3>({{0, 0, 0}, {1, 0, 0}, {0, 0, 1}});
   const auto cones = minimal_polytope<Exact, 3>(A, B).polytopes();
-  const HPoint<3> a0{0.125, 0.125, 0, 1}, a1{0.875, 0.0625, 0, 1}, b0{0.125, 0, 0.125, 1}, b1{0.875, 0, 0.0625, 1};
+  const HPoint<3> a0{0.125, 0.125, 0, 1}, a1{0.875, 0.0625, 0, 1}, b0{0.125, 0, 0.125, 1},
+      b1{0.875, 0, 0.0625, 1};
   CHECK(in_some<3>(cones, line_vec<Exact, 3>(a0, b1)));
   CHECK(in_some<3>(cones, line_vec<Exact, 3>(a1, b0)));
 }
 
 TEST_CASE("a triangle touching the inside of an edge with a vertex: two pointed parts") {
-  check_overlap<3>({{0, 0, 0}, {2, 0, 0}, {0, 1, 0}}, {{1, 0, 0}, {1, -1, 1}, {0, -1, 1}}, Configuration::Boundary, 1, 2);
+  check_overlap<3>({{0, 0, 0}, {2, 0, 0}, {0, 1, 0}}, {{1, 0, 0}, {1, -1, 1}, {0, -1, 1}},
+                   Configuration::Boundary, 1, 2);
 }
 
 TEST_CASE("segments sharing an end point (n = 2) and triangles sharing a vertex are pointed") {
   check_overlap<2>({{0, 0}, {1, 0}}, {{0, 0}, {0, 1}}, Configuration::Boundary, 1, 1);
-  check_overlap<3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 0}, {-1, 0, 1}, {0, -1, 1}}, Configuration::Boundary, 1, 1);
+  check_overlap<3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 0}, {-1, 0, 1}, {0, -1, 1}},
+                   Configuration::Boundary, 1, 1);
 }
 
 TEST_CASE("a wall standing on a floor: two cut pairs of two parts each") {
-  check_overlap<3>({{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}}, {{0, -1, 0}, {0, 1, 0}, {0, 1, 1}, {0, -1, 1}},
-                   Configuration::Interior, 2, 2);
+  check_overlap<3>({{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}},
+                   {{0, -1, 0}, {0, 1, 0}, {0, 1, 1}, {0, -1, 1}}, Configuration::Interior, 2, 2);
 }
 
 TEST_CASE("tetrahedra sharing a triangle (n = 4): four pointed parts") {
@@ -263,7 +281,8 @@ void check_nonminimal(std::uint64_t count) {
     CHECK(nm[0].num_vertices() >= mp[0].num_vertices());
     const auto nf = nonminimal_polytope<Filtered, n>(A, B);
     REQUIRE(nf[0].num_vertices() == nm[0].num_vertices());
-    for (std::size_t v = 0; v < nm[0].num_vertices(); ++v) CHECK(Filtered::exact(nf[0].vertex(v)) == nm[0].vertex(v));
+    for (std::size_t v = 0; v < nm[0].num_vertices(); ++v)
+      CHECK(Filtered::exact(nf[0].vertex(v)) == nm[0].vertex(v));
   }
 }
 

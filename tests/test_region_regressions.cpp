@@ -1,6 +1,7 @@
 // Regressions found by the visibility tests.
 #include <catch2/catch.hpp>
 
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/build.hpp"
 #include "nvis/visibility/face_chart.hpp"

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "error_rule.hpp"
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/region.hpp"
 #include "nvis/visibility/serialize.hpp"

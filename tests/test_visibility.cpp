@@ -5,6 +5,7 @@
 #include <random>
 #include <string>
 
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/locate.hpp"
 #include "nvis/visibility/region.hpp"

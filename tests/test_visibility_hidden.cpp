@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "generators/walls.hpp"
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/visibility.hpp"
 #include "test_visibility_scenes.hpp"
@@ -77,7 +78,7 @@ TEST_CASE("the lazy query stops the build once its leaves settle a partial scene
   auto s = visibility_input<Filtered, 3>(a, b, occ);
   auto blockers = admitted_per_piece<Filtered, 3>(s, s.stats);
   REQUIRE_FALSE(sampled_witnesses<Filtered, 3>(s, blockers).visible);
-  detail::EarlyLeaves<Filtered, 3> early{s, true, std::nullopt, std::nullopt};
+  detail::EarlyLeaves<Filtered, 3> early{s, true, std::nullopt, std::nullopt, {}};
   CHECK_FALSE(build_tree_until<Filtered, 3>(s, std::move(blockers), early));
   const auto full = build_visibility<Filtered, 3>(a, b, occ);
   CHECK(s.stats.inner_nodes < full.stats.inner_nodes);

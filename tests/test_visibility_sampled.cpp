@@ -10,6 +10,7 @@
 
 #include "generators/inputs.hpp"
 #include "judged_scene.hpp"
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/visibility.hpp"
 

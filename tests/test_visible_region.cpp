@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/build.hpp"
 #include "nvis/visibility/region.hpp"

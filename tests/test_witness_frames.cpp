@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "judged_scene.hpp"
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/visibility/visibility.hpp"
 

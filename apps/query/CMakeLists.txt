@@ -6,7 +6,7 @@ file(GLOB NVIS_QUERY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 list(REMOVE_ITEM NVIS_QUERY_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/command.cpp)
 add_library(nvis_query STATIC ${NVIS_QUERY_SOURCES})
 target_include_directories(nvis_query PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(nvis_query PUBLIC nvis::nvis nlohmann_json::nlohmann_json)
+target_link_libraries(nvis_query PUBLIC nvis::nvis nlohmann_json::nlohmann_json PRIVATE nvis_instances)
 nvis_warnings(nvis_query)
 
 target_sources(nvis_cli PRIVATE command.cpp)

@@ -1,6 +1,7 @@
 // `minimal_polytope`: the lines stabbing two faces (Theorem 4, Sect. 4.3.5),
 // one polytope per regular/boundary pair, or its pointed parts when the faces
 // overlap on H_A ^ H_B (docs/minimal-polytope.md).
+#include "nvis/instances.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
 #include "query/dispatch.hpp"
 #include "query/op.hpp"

@@ -1,5 +1,6 @@
 // `split`: the Bajaj-Pascucci split of each polytope of `minimal_polytope`
 // by the hyperplane of the line space dual to an (n-2)-flat (Theorem 2).
+#include "nvis/instances.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
 #include "nvis/polytope/split.hpp"
 #include "query/dispatch.hpp"
@@ -19,10 +20,11 @@ nlohmann::json part_json(const std::optional<Cone<D, K>>& c) {
 template <class K, std::size_t n>
 nlohmann::json split_of(const nlohmann::json& a, const nlohmann::json& b, const nlohmann::json& flat) {
   if (flat.size() != n - 1)
-    throw Error("flat.count", "in the " + std::to_string(n) + "-space a flat is given by " + std::to_string(n - 1) +
-                                  " points, got " + std::to_string(flat.size()));
+    throw Error("flat.count", "in the " + std::to_string(n) + "-space a flat is given by " +
+                                  std::to_string(n - 1) + " points, got " + std::to_string(flat.size()));
   std::array<HPoint<n>, n - 1> r;
-  for (std::size_t i = 0; i + 1 < n; ++i) r[i] = homogeneous<n>(read_point<n>(flat[i], "flat point " + std::to_string(i)));
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    r[i] = homogeneous<n>(read_point<n>(flat[i], "flat point " + std::to_string(i)));
   const auto h = flat_vec<K, n>(r, 1);
   if (detail::is_zero_vec<line_space_dim<n>, K>(h))
     throw Error("flat.degenerate", "the flat's points are not independent, so they span no (n-2)-flat");

@@ -1,5 +1,6 @@
 // `stabs`: where the infinite line PQ meets a convex (n-1)-face (Theorem 3).
 #include "nvis/geometry/stabs.hpp"
+#include "nvis/instances.hpp"
 #include "query/dispatch.hpp"
 #include "query/op.hpp"
 #include "query/read.hpp"

@@ -1,5 +1,6 @@
 // `visible`: global visibility between faces A and B among occluders
 // (PROTOCOL.md), with witness segments [a, b] (docs/visibility.md).
+#include "nvis/instances.hpp"
 #include "nvis/visibility/visibility.hpp"
 #include "query/dispatch.hpp"
 #include "query/op.hpp"

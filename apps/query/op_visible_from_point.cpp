@@ -6,6 +6,7 @@
 // answer and small B keeps the tree small.
 #include <cmath>
 
+#include "nvis/instances.hpp"
 #include "nvis/visibility/build.hpp"
 #include "nvis/visibility/region.hpp"
 #include "query/dispatch.hpp"
@@ -33,7 +34,8 @@ std::vector<Point<n>> face_at(const Point<n>& p, const Face<n>& a) {
 }
 
 template <class K, std::size_t n>
-nlohmann::json from_point(const nlohmann::json& point, const nlohmann::json& face, const nlohmann::json& occ) {
+nlohmann::json from_point(const nlohmann::json& point, const nlohmann::json& face,
+                          const nlohmann::json& occ) {
   const Point<n> p = read_point<n>(point, "point");
   const auto a = read_points<n>(face, "face");
   std::vector<std::vector<Point<n>>> occluders;
@@ -43,7 +45,8 @@ nlohmann::json from_point(const nlohmann::json& point, const nlohmann::json& fac
   }
   const Face<n> A = make_face<K, n>(a);
   if (in_hyperplane<K, n>(A, homogeneous<n>(p)))
-    throw Error("point.in_face_plane", "the point lies in the face's hyperplane, so it sees none of the face's interior");
+    throw Error("point.in_face_plane",
+                "the point lies in the face's hyperplane, so it sees none of the face's interior");
   const auto s = build_visibility<K, n>(a, face_at<K, n>(p, A), occluders);
   const auto r = visible_region(s, p, true);
   return {{"fraction", r.fraction}, {"regions", r.regions}};
@@ -56,8 +59,8 @@ nlohmann::json answer_visible_from_point(const Query& query) {
   const auto& face = require_array(member(query.body, "face"), "\"face\"", "face.array");
   const auto& occ = require_array(member(query.body, "occluders"), "\"occluders\"", "occluders.array");
   const std::size_t dimension = read_dimension(point, "point");
-  return with_kernel_and_dimension(query.kernel, dimension,
-                                   [&]<class K, std::size_t n>() { return from_point<K, n>(point, face, occ); });
+  return with_kernel_and_dimension(
+      query.kernel, dimension, [&]<class K, std::size_t n>() { return from_point<K, n>(point, face, occ); });
 }
 
 }  // namespace nvis::query

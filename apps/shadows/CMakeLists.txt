@@ -10,7 +10,7 @@ set(NVIS_SHADOWS_SOURCES image.cpp progress.cpp ray_scene.cpp render.cpp exact_m
 add_library(nvis_shadows STATIC ${NVIS_SHADOWS_SOURCES})
 target_include_directories(nvis_shadows PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. /usr/include/stb)
 target_link_libraries(nvis_shadows PUBLIC nvis::nvis embree TBB::tbb tinyobjloader::tinyobjloader_double
-                                          nlohmann_json::nlohmann_json)
+                                          nlohmann_json::nlohmann_json PRIVATE nvis_instances)
 nvis_warnings(nvis_shadows)
 
 target_sources(nvis_cli PRIVATE command.cpp)

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "nvis/instances.hpp"
 #include "nvis/kernels/error.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/scene/hash.hpp"

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/scene/load.hpp"
 #include "nvis/visibility/build.hpp"

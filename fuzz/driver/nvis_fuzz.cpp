@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "nvis/instances.hpp"
 #include "nvis_fuzz/checks.hpp"
 
 namespace {

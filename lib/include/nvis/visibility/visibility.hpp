@@ -232,7 +232,7 @@ VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector
   if (w.partial()) return {Visibility::Partial, w.visible, w.occluded};
   const bool occluded = occluded_has_measure<K, n>(s);
   if (w.visible && !occluded) return {Visibility::Full, w.visible, std::nullopt};
-  detail::EarlyLeaves<K, n> early{s, occluded, w.visible, w.occluded};
+  detail::EarlyLeaves<K, n> early{s, occluded, w.visible, w.occluded, {}};
   if (!build_tree_until<K, n>(s, std::move(blockers), early)) {
     if (!occluded) return {Visibility::Full, early.visible, std::nullopt};
     return {Visibility::Partial, early.visible, early.occluded_line};
