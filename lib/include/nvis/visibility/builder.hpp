@@ -153,12 +153,29 @@ class BspBuilder {
     return strict_sides<K, line_space_dim<n>>(b.planes[k], c.vertices());
   }
 
+  // The sides of one cell's vertices of the current blocker's planes, each
+  // computed at most once: classes() and trial() ask for the same planes
+  // of the same part again (a triangle's first plane three times).
+  struct CellSides {
+    const Cell* cell;
+    std::vector<std::optional<Sides>> at;
+  };
+
+  CellSides cell_sides(const Cell& c) const {
+    return {&c, std::vector<std::optional<Sides>>(blocker_->planes.size())};
+  }
+
+  const Sides& side(CellSides& m, std::size_t k, std::uint32_t leaf) const {
+    if (!m.at[k]) m.at[k] = sides(*m.cell, *blocker_, k, leaf);
+    return *m.at[k];
+  }
+
   // Bit 1: the cell may meet class +; bit 2: class -. Planes from k0 on;
-  // `leaf` is the cell's node, or none for a cell outside the tree.
-  int classes(const Cell& c, const Blocker<K, n>& b, std::size_t k0, std::uint32_t leaf) const {
+  // `leaf` is the cell's node (or its ancestor in the tree).
+  int classes(CellSides& m, std::size_t k0, std::uint32_t leaf) const {
     bool plus = true, minus = true;
-    for (std::size_t k = k0; k < b.planes.size() && (plus || minus); ++k) {
-      const Sides sd = sides(c, b, k, leaf);
+    for (std::size_t k = k0; k < blocker_->planes.size() && (plus || minus); ++k) {
+      const Sides& sd = side(m, k, leaf);
       plus = plus && sd.positive;
       minus = minus && sd.negative;
     }
@@ -168,16 +185,17 @@ class BspBuilder {
   void insert(std::uint32_t leaf) {
     if (!s_.options.skip_uncut) return insert_plain(leaf);
     const Cell& c = *s_.cells[leaf];
-    const int cls = classes(c, *blocker_, 0, leaf);
+    CellSides m = cell_sides(c);
+    const int cls = classes(m, 0, leaf);
     if (cls == 1 || cls == 2) {
       const int sign = cls == 1 ? 1 : -1;
-      if (auto steps = trial(c, sign, 0, leaf)) return commit(leaf, sign, *steps);
+      if (auto steps = trial(std::move(m), sign, 0, leaf)) return commit(leaf, sign, *steps);
     } else if (cls == 3) {
       auto r = split(c, plane_vec(0));
       auto& pos = flipped(0) ? r.negative : r.positive;
       auto& neg = flipped(0) ? r.positive : r.negative;
-      auto tp = pos ? trial(*pos, 1, 1, leaf) : std::nullopt,
-           tn = neg ? trial(*neg, -1, 1, leaf) : std::nullopt;
+      auto tp = pos ? trial(cell_sides(*pos), 1, 1, leaf) : std::nullopt,
+           tn = neg ? trial(cell_sides(*neg), -1, 1, leaf) : std::nullopt;
       if (tp || tn) {
         const auto [p, q] = attach(leaf, {0, std::move(r.positive), std::move(r.negative)});
         tp ? commit(p, 1, *tp) : keep_visible(p);
@@ -215,23 +233,22 @@ class BspBuilder {
     return {k, std::move(r.positive), std::move(r.negative)};
   }
 
-  // The splits that cut from `c` (a part of `leaf`'s cell) its part on side
-  // `sign` of planes k0.. (class `sign` of the blocker), or nullopt when that
-  // part is empty or holds no real line: then the occluder blocks a null set
-  // of the cell, and the cell is left whole instead of being fragmented into
-  // visible pieces for nothing.
-  std::optional<std::vector<Step>> trial(const Cell& c, int sign, std::size_t k0, std::uint32_t leaf) const {
+  // The splits that cut from the cell of `part` (a part of `leaf`'s cell)
+  // its part on side `sign` of planes k0.. (class `sign` of the blocker),
+  // or nullopt when that part is empty or holds no real line: then the
+  // occluder blocks a null set of the cell, and the cell is left whole
+  // instead of being fragmented into visible pieces for nothing.
+  std::optional<std::vector<Step>> trial(CellSides part, int sign, std::size_t k0, std::uint32_t leaf) const {
     std::vector<Step> steps;
     steps.reserve(blocker_->planes.size());  // `part` points into it
-    const Cell* part = &c;
     for (std::size_t k = k0; k < blocker_->planes.size(); ++k) {
-      if ((classes(*part, *blocker_, k, leaf) & (sign > 0 ? 1 : 2)) == 0) return std::nullopt;
-      const Sides sd = sides(*part, *blocker_, k, leaf);
+      if ((classes(part, k, leaf) & (sign > 0 ? 1 : 2)) == 0) return std::nullopt;
+      const Sides& sd = side(part, k, leaf);
       if (!(sign > 0 ? sd.negative : sd.positive)) continue;
-      steps.push_back(split_step(*part, k));
+      steps.push_back(split_step(*part.cell, k));
       const auto& kept = (sign > 0) != flipped(k) ? steps.back().positive : steps.back().negative;
       if (!kept || (s_.options.prune && misses_grassmannian<K, n>(*kept))) return std::nullopt;
-      part = &*kept;
+      part = cell_sides(*kept);
     }
     return steps;
   }
