@@ -4,9 +4,9 @@
 // inputs. Filtered must equal Exact; Double's disagreements are counted and
 // printed, never asserted. NVIS_CHECK_CASES sets the cases per class and
 // dimension (default 200), NVIS_SEED the seed (printed).
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -30,7 +30,9 @@ std::uint64_t seed() {
   return s;
 }
 
-std::size_t cases() { return static_cast<std::size_t>(gen::env_u64("NVIS_CHECK_CASES", 200)); }
+std::size_t cases() {
+  return static_cast<std::size_t>(gen::env_u64("NVIS_CHECK_CASES", 200));
+}
 
 gen::Rng rng_for(std::size_t n, InputClass c, std::size_t salt) {
   return gen::Rng(seed() * 1000003u + n * 101u + static_cast<std::size_t>(c) * 7u + salt);
@@ -58,8 +60,8 @@ void check_side(InputClass c) {
     if (c == InputClass::Degenerate) REQUIRE(exact == Sign::Zero);
     double_wrong += side_of<n>(rows, As<Double>{}) != exact;
   }
-  std::printf("side  n=%zu %-10s double wrong on %zu of %zu\n", n, std::string(to_string(c)).c_str(), double_wrong,
-              cases());
+  std::printf("side  n=%zu %-10s double wrong on %zu of %zu\n", n, std::string(to_string(c)).c_str(),
+              double_wrong, cases());
 }
 
 template <class K, std::size_t n>
@@ -84,8 +86,43 @@ void check_stabs(InputClass c) {
       ++double_wrong;  // Double rejected a valid face
     }
   }
-  std::printf("stabs n=%zu %-10s double wrong on %zu of %zu\n", n, std::string(to_string(c)).c_str(), double_wrong,
-              cases());
+  std::printf("stabs n=%zu %-10s double wrong on %zu of %zu\n", n, std::string(to_string(c)).c_str(),
+              double_wrong, cases());
+}
+
+// orientation() takes a determinant with one basis-vector row e_k among
+// affine rows as its minor (geometry/orientation.hpp): it must have the sign
+// of the full determinant, computed here directly in exact arithmetic, on
+// every input class. In every other case the points share one coordinate
+// j != k, as a wall's do, so that e_k is parallel to their hyperplane and
+// the determinant is exactly zero.
+template <std::size_t n>
+void check_basis_row(InputClass c) {
+  constexpr std::size_t N = n + 1;
+  gen::Rng rng = rng_for(n, c, 2);
+  std::size_t zeros = 0, double_wrong = 0;
+  for (std::size_t i = 0; i < cases(); ++i) {
+    auto rows = gen::rows<n>(rng, c);
+    const std::size_t at = std::size_t(gen::uniform_int(rng, 0, n)),
+                      k = std::size_t(gen::uniform_int(rng, 0, n - 1));
+    if (i % 2 == 0) {
+      const std::size_t j = (k + 1 + std::size_t(gen::uniform_int(rng, 0, n - 2))) % n;
+      for (auto& r : rows) r[j] = rows[0][j];
+    }
+    rows[at] = basis_point<n>(k);
+    const Sign full = Exact::sign([&rows](auto tag) {
+      using T = typename decltype(tag)::type;
+      return determinant<T, N>(rows);
+    });
+    INFO("n=" << n << " class=" << to_string(c) << " case " << i << " row " << at << " = e_" << k);
+    REQUIRE(orientation<Filtered, N>(rows) == full);
+    REQUIRE(orientation<Exact, N>(rows) == full);
+    zeros += full == Sign::Zero;
+    double_wrong += orientation<Double, N>(rows) != full;
+  }
+  std::printf("test_kernel_agreement: basis row, n=%zu %s: %zu exact zeros, Double wrong on %zu of %zu\n", n,
+              std::string(to_string(c)).c_str(), zeros, double_wrong, cases());
+  REQUIRE(zeros >= cases() / 2);
 }
 
 template <std::size_t... n>
@@ -98,6 +135,11 @@ void for_dimensions(auto f, std::index_sequence<n...>) {
 TEST_CASE("Filtered side equals Exact side on every input class, n = 2..5") {
   for (InputClass c : gen::all_classes)
     for_dimensions([c](auto n) { check_side<decltype(n)::value>(c); }, std::make_index_sequence<4>{});
+}
+
+TEST_CASE("orientation with a basis-vector row has the full determinant's sign, n = 2..5") {
+  for (InputClass c : gen::all_classes)
+    for_dimensions([c](auto n) { check_basis_row<decltype(n)::value>(c); }, std::make_index_sequence<4>{});
 }
 
 TEST_CASE("Filtered stabs equals Exact stabs on every input class, n = 2..5") {
