@@ -22,16 +22,12 @@ using namespace nvis;
 using gen::InputClass;
 
 std::uint64_t seed() {
-  static const std::uint64_t s = [] {
-    const std::uint64_t v = gen::env_u64("NVIS_SEED", 20261213);
-    std::printf("test_kernel_agreement: NVIS_SEED=%llu\n", static_cast<unsigned long long>(v));
-    return v;
-  }();
+  static const std::uint64_t s = gen::printed_seed("test_kernel_agreement", 20261213);
   return s;
 }
 
 std::size_t cases() {
-  return static_cast<std::size_t>(gen::env_u64("NVIS_CHECK_CASES", 200));
+  return gen::check_cases();
 }
 
 gen::Rng rng_for(std::size_t n, InputClass c, std::size_t salt) {

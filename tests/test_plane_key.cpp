@@ -25,16 +25,12 @@ namespace {
 using namespace nvis;
 
 std::uint64_t seed() {
-  static const std::uint64_t s = [] {
-    const std::uint64_t v = gen::env_u64("NVIS_SEED", 20261220);
-    std::printf("test_plane_key: NVIS_SEED=%llu\n", static_cast<unsigned long long>(v));
-    return v;
-  }();
+  static const std::uint64_t s = gen::printed_seed("test_plane_key", 20261220);
   return s;
 }
 
 std::size_t cases() {
-  return static_cast<std::size_t>(gen::env_u64("NVIS_CHECK_CASES", 200));
+  return gen::check_cases();
 }
 
 enum class FlatClass { Random, Grid, Near, Extreme, Axis };

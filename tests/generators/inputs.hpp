@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <string_view>
@@ -52,6 +53,19 @@ inline std::uint64_t env_u64(const char* name, std::uint64_t fallback) {
   char* end = nullptr;
   const unsigned long long v = std::strtoull(s, &end, 10);
   return (end != nullptr && *end == '\0') ? v : fallback;
+}
+
+// The seed of a differential test: NVIS_SEED, or `fallback`; printed once
+// under the test's name, so that a failure can be replayed.
+inline std::uint64_t printed_seed(const char* test, std::uint64_t fallback) {
+  const std::uint64_t v = env_u64("NVIS_SEED", fallback);
+  std::printf("%s: NVIS_SEED=%llu\n", test, static_cast<unsigned long long>(v));
+  return v;
+}
+
+// The cases per class of a differential test: NVIS_CHECK_CASES, default 200.
+inline std::size_t check_cases() {
+  return static_cast<std::size_t>(env_u64("NVIS_CHECK_CASES", 200));
 }
 
 inline double uniform(Rng& rng, double lo, double hi) {

@@ -50,8 +50,8 @@ double plane_value(const Face<n>& f, const Point<n>& p) {
 }
 
 // The face's bounding box, grown by a margin far above the rounding of
-// crossing(): a segment whose crossing with H_F lies outside it misses the
-// face, and stabs() is not asked.
+// crosses_in(): a segment whose crossing with H_F lies outside it misses
+// the face, and stabs() is not asked.
 template <std::size_t n>
 std::array<Point<n>, 2> loose_box(const std::vector<Point<n>>& vertices) {
   std::array<Point<n>, 2> box{vertices[0], vertices[0]};
@@ -69,13 +69,15 @@ std::array<Point<n>, 2> loose_box(const std::vector<Point<n>>& vertices) {
 }
 
 // Is the point where segment (p, q) crosses H_F, at the plane values vp and
-// vq of opposite signs, inside the box?
+// vq of opposite signs, inside the box? A crossing that overflows is taken
+// as inside, so that stabs() decides it, as it did for every segment.
 template <std::size_t n>
-bool crosses_in(const std::array<Point<n>, 2>& box, const Point<n>& p, const Point<n>& q, double vp, double vq) {
+bool crosses_in(const std::array<Point<n>, 2>& box, const Point<n>& p, const Point<n>& q, double vp,
+                double vq) {
   const double t = vp / (vp - vq);
   for (std::size_t k = 0; k < n; ++k) {
     const double x = p[k] + t * (q[k] - p[k]);
-    if (!(x >= box[0][k] && x <= box[1][k])) return false;
+    if (std::isfinite(x) && !(x >= box[0][k] && x <= box[1][k])) return false;
   }
   return true;
 }

@@ -81,7 +81,7 @@ std::optional<PlaneKey> interval_key(const std::array<Interval, D>& v) {
 template <std::size_t D>
 PlaneKey exact_key(const ExactVector<D>& v) {
   // c = c_num 2^-53 and s = s_num 2^-54 exactly (c in [1/2, 1), s in [1/4, 1/2)).
-  const mpz_class c_num(std::ldexp(key_share, 53)), s_num(std::ldexp(key_shift, 54));
+  static const mpz_class c_num(std::ldexp(key_share, 53)), s_num(std::ldexp(key_shift, 54));
   mpz_class max = 0;
   for (const auto& x : v)
     if (mpz_cmpabs(x.get_mpz_t(), max.get_mpz_t()) > 0) max = abs(x);
