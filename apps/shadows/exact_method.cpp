@@ -11,6 +11,7 @@
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/scene/hash.hpp"
 #include "shadows/exact_visibility.hpp"
+#include "shadows/ray_scene.hpp"
 #include "shadows/progress.hpp"
 
 namespace nvis::shadows {
@@ -51,6 +52,32 @@ void build_all(const ExactVisibility<K>& vis, int threads) {
   for_each_pair(vis.pairs(), threads, "exact precomputation", [&](std::size_t i) { vis.build(i); });
 }
 
+// The points each pair is asked about: every pixel's surface point, for
+// each light that emits towards it, as shade_exact asks.
+std::vector<std::vector<scene::Vec3>> points_by_pair(const scene::Scene& s, const Frame& f) {
+  std::vector<std::vector<scene::Vec3>> out(s.lights.size() * s.faces.size());
+  for (std::size_t i = 0; i < f.hits.size(); ++i) {
+    const SurfaceHit& hit = f.hits[i];
+    if (f.light[i] >= 0 || hit.face < 0) continue;
+    for (std::size_t l = 0; l < s.lights.size(); ++l)
+      if (s.lights[l].emits_towards(hit.x)) out[l * s.faces.size() + std::size_t(hit.face)].push_back(hit.x);
+  }
+  return out;
+}
+
+// Grows each pair's lazy tree along the lines its pixels' points send to
+// the light (precompute = visible).
+template <class K>
+void build_visible(ExactVisibility<K>& vis, const scene::Scene& s, const Frame& f, int threads) {
+  const auto points = points_by_pair(s, f);
+  std::vector<std::size_t> seen;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!points[i].empty()) seen.push_back(i);
+  for_each_pair(seen.size(), threads, "exact precomputation", [&](std::size_t k) {
+    vis.expand(seen[k], points[seen[k]]);
+  });
+}
+
 template <class K>
 CacheKey cache_key(const scene::Scene& s) {
   return {scene::geometry_hash(s), K::certified, std::uint32_t(s.lights.size()),
@@ -87,16 +114,20 @@ void save(const ExactVisibility<K>& vis, const scene::Scene& s, const std::strin
 
 template <class K>
 ExactMethod make(const scene::Scene& s, const ExactOptions& o) {
-  auto vis = std::make_unique<ExactVisibility<K>>(s);
+  const bool visible = o.precompute == "visible";
+  auto vis = std::make_unique<ExactVisibility<K>>(s, visible);
   ExactMethod m;
-  m.from_cache = load(*vis, s, o.cache, o.threads);
-  // --precompute visible builds each pair when the render first needs it.
-  if (!m.from_cache && o.precompute == "all") {
-    const auto start = std::chrono::steady_clock::now();
+  // A lazy tree is made for one view: it is not cached.
+  m.from_cache = !visible && load(*vis, s, o.cache, o.threads);
+  const auto start = std::chrono::steady_clock::now();
+  if (visible && o.frame) {
+    build_visible(*vis, s, *o.frame, o.threads);
+  } else if (!m.from_cache) {
     build_all(*vis, o.threads);
-    m.precompute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!o.cache.empty()) save(*vis, s, o.cache);
   }
+  if (!m.from_cache)
+    m.precompute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   m.bsp_inner_nodes = vis->counts().inner_nodes;
   m.counter = vis.get();
   m.visibility = std::move(vis);

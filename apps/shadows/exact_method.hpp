@@ -16,7 +16,7 @@ namespace nvis::shadows {
 
 struct ExactOptions {
   std::string kernel = "filtered";  // filtered | exact | double
-  std::string precompute = "all";   // all | visible (only receivers the frame sees)
+  std::string precompute = "all";   // all, or visible: only the pairs and cells the frame reaches
   std::string cache;                // file for the precomputation, or empty
   int threads = 0;
   const Frame* frame = nullptr;     // for precompute = visible

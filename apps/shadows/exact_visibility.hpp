@@ -1,19 +1,24 @@
 #pragma once
 // The exact method's LightVisibility (seed paper, Sect. 5.2.1): one
 // line-space visibility structure per (light, receiver) pair with a
-// non-empty shaft, built on first use (std::call_once per pair, so renders
-// on many threads build each pair once and only for receivers they shade),
-// or built ahead by build(), or adopted from a cache file. visible_parts()
-// answers with the pair's RegionQuery: the visible convex pieces of the
-// light from x.
+// non-empty shaft, made on first use (std::call_once per pair), or ahead by
+// build(), or adopted from a cache file. With precompute = all each
+// structure is the whole tree; with precompute = visible it is a lazy tree
+// (visibility/lazy.hpp) that expand() grows along the lines from the
+// points the camera's pixels see, so the render's walks find every leaf
+// they reach built. visible_parts() answers with the pair's RegionQuery:
+// the visible convex pieces of the light from x.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "nvis/visibility/build.hpp"
+#include "nvis/visibility/collapse.hpp"
+#include "nvis/visibility/lazy.hpp"
 #include "nvis/visibility/region.hpp"
 #include "nvis/visibility/serialize.hpp"
 #include "shadows/exact_cache.hpp"
@@ -26,9 +31,11 @@ template <class K>
 class ExactVisibility final : public scene::LightVisibility, public ExactCounter {
  public:
   using Structure = VisibilityStructure<K, 3>;
+  using Lazy = LazyVisibility<K, 3>;
 
-  explicit ExactVisibility(const scene::Scene& s)
-      : scene_(s), index_(s.faces), slots_(new Slot[s.lights.size() * s.faces.size()]) {}
+  // `lazy`: each pair's tree is grown by expand() (precompute = visible).
+  ExactVisibility(const scene::Scene& s, bool lazy)
+      : scene_(s), index_(s.faces), slots_(new Slot[s.lights.size() * s.faces.size()]), lazy_(lazy) {}
 
   std::size_t pairs() const { return scene_.lights.size() * scene_.faces.size(); }
 
@@ -44,11 +51,28 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
     }
   }
 
-  // Builds pair i (light i / faces, receiver i % faces) unless it is built.
+  // Makes pair i (light i / faces, receiver i % faces) unless it is made.
   const auto& build(std::size_t i) const {
     Slot& slot = slots_[i];
-    std::call_once(slot.once, [&] { make(i, slot); });
+    std::call_once(slot.once, [&] { timed([&] { make(i, slot); }); });
     return slot;
+  }
+
+  // Grows pair i's lazy tree along the lines from each point to the light,
+  // as visible_parts() will walk them. One thread per pair, before any
+  // visible_parts() of it.
+  void expand(std::size_t i, const std::vector<scene::Vec3>& points) {
+    build(i);
+    Slot& slot = slots_[i];
+    if (!slot.lazy) return;
+    timed([&] {
+      for (const auto& x : points) slot.lazy->expand_near(x.array());
+      slot.lazy->seal();
+      slot.query = &slot.lazy->query();
+      const std::size_t nodes = slot.lazy->stats().inner_nodes;
+      inner_nodes_ += nodes - slot.inner_nodes;
+      slot.inner_nodes = nodes;
+    });
   }
 
   // Installs what a cache file holds for pair i (before any query of it).
@@ -76,29 +100,49 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
   struct Slot {
     std::once_flag once;
     PairKind kind = PairKind::Unlit;
-    std::unique_ptr<Structure> structure;
-    std::unique_ptr<RegionQuery<K, 3>> query;
+    std::unique_ptr<Structure> structure;  // precompute = all
+    std::unique_ptr<Lazy> lazy;            // precompute = visible
+    std::unique_ptr<RegionQuery<K, 3>> own_query;
+    const RegionQuery<K, 3>* query = nullptr;
+    std::size_t inner_nodes = 0;
   };
 
-  void make(std::size_t i, Slot& slot) const {
+  template <class F>
+  void timed(F f) const {
     const auto start = std::chrono::steady_clock::now();
+    f();
+    build_ns_ += std::uint64_t(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count());
+  }
+
+  void make(std::size_t i, Slot& slot) const {
     const std::size_t light = i / scene_.faces.size(), receiver = i % scene_.faces.size();
     const scene::Polygon& t = scene_.faces[receiver].vertices;
     if (shaft_nonempty(scene_.lights[light], t)) {
       const auto occluders = candidate_occluders(scene_, index_, light, receiver);
       slot.kind = occluders.empty() ? PairKind::Unoccluded : PairKind::Structure;
-      if (!occluders.empty())
-        install(slot, build_visibility<K, 3>(points_of(scene_.lights[light].vertices), points_of(t), occluders));
+      const auto a = points_of(scene_.lights[light].vertices), b = points_of(t);
+      // The occluders nearest the light first (occluder_order.hpp).
+      BuildOptions options;
+      options.nearest_a = true;
+      if (!occluders.empty() && lazy_) {
+        // Cells are freed as leaves are done: the render needs planes and labels.
+        slot.lazy = std::make_unique<Lazy>(a, b, occluders, options, false);
+        slot.query = &slot.lazy->query();
+        ++structures_;
+      } else if (!occluders.empty()) {
+        install(slot, build_visibility<K, 3>(a, b, occluders, options));
+      }
     }
-    build_ns_ += std::uint64_t(
-        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count());
     ++built_;
   }
 
   void install(Slot& slot, Structure s) const {
     slot.structure = std::make_unique<Structure>(std::move(s));
     slot.structure->cells.clear();  // the query needs only planes and labels
-    slot.query = std::make_unique<RegionQuery<K, 3>>(*slot.structure);
+    collapse_uniform_subtrees(*slot.structure);
+    slot.own_query = std::make_unique<RegionQuery<K, 3>>(*slot.structure);
+    slot.query = slot.own_query.get();
     inner_nodes_ += slot.structure->stats.inner_nodes;
     ++structures_;
   }
@@ -106,6 +150,7 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
   const scene::Scene& scene_;
   OccluderIndex index_;
   std::unique_ptr<Slot[]> slots_;
+  bool lazy_ = false;
   mutable std::atomic<std::size_t> built_{0}, structures_{0}, inner_nodes_{0};
   mutable std::atomic<std::uint64_t> build_ns_{0};
 };

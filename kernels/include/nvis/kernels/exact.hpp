@@ -108,6 +108,10 @@ struct Exact {
   static std::array<Interval, D> enclosure(const Vec<D>& a) {
     return nvis::enclosure<D>(a);
   }
+  template <std::size_t D>
+  static std::array<Interval, D> first_enclosure(const Vec<D>& a) {
+    return nvis::enclosure<D>(a);
+  }
 };
 
 }  // namespace nvis

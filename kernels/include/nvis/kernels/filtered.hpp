@@ -271,6 +271,15 @@ struct Filtered {
     return a.best();
   }
 
+  // The enclosure the vector was made with: unlike enclosure(), not a
+  // function of which exact values were evaluated since, so a filter that
+  // computes its output from it gives the same doubles whatever ran before
+  // (a lazy tree and the whole one, visibility/lazy.hpp).
+  template <std::size_t D>
+  static std::array<Interval, D> first_enclosure(const Vec<D>& a) {
+    return a.iv;
+  }
+
  private:
   static constexpr int shallow_depth = 3;
 

@@ -17,6 +17,12 @@ namespace nvis {
 using Interval = CGAL::Interval_nt<false>;
 using RoundingGuard = CGAL::Protect_FPU_rounding<true>;
 
+// Round to nearest again, for plain double code (a builder step) called
+// from under a RoundingGuard; the mode before is restored on leaving.
+struct NearestGuard {
+  CGAL::Protect_FPU_rounding<true> guard{CGAL_FE_TONEAREST};
+};
+
 // The certain sign of an interval, or nothing when it contains zero and the
 // interval is not the point zero.
 struct IntervalSign {

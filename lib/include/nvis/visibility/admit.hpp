@@ -20,12 +20,6 @@
 
 namespace nvis {
 
-template <class K, std::size_t n>
-struct AdmittedBlocker {
-  std::uint32_t occluder;
-  Blocker<K, n> blocker;
-};
-
 // Bit 1: the cell may meet the blocker's class + (every hyperplane has a
 // vertex of the cell strictly on its positive side); bit 2: class -.
 template <class K, std::size_t n>
@@ -58,7 +52,8 @@ std::optional<Blocker<K, n>> admit_blocker(const VisibilityStructure<K, n>& s, s
 }
 
 // The admitted blockers of piece p, the biggest blockers first when
-// options.order is set (occluder_order.hpp), else in input order.
+// options.order is set (occluder_order.hpp; the nearest A first with
+// options.nearest_a), else in input order.
 template <class K, std::size_t n>
 std::vector<AdmittedBlocker<K, n>> admitted_blockers(const VisibilityStructure<K, n>& s, std::size_t p,
                                                      BuildStats& stats) {
@@ -69,8 +64,9 @@ std::vector<AdmittedBlocker<K, n>> admitted_blockers(const VisibilityStructure<K
   std::vector<Face<n>> faces;
   for (const auto& a : out) faces.push_back(s.occluders[a.occluder]);
   std::vector<AdmittedBlocker<K, n>> sorted;
-  for (const std::uint32_t k : occluder_order<n>(s.a_points, s.b_points, faces))
-    sorted.push_back(std::move(out[k]));
+  const auto order = s.options.nearest_a ? nearest_order<n>(s.a_points, faces)
+                                         : occluder_order<n>(s.a_points, s.b_points, faces);
+  for (const std::uint32_t k : order) sorted.push_back(std::move(out[k]));
   return sorted;
 }
 

@@ -32,6 +32,13 @@ struct Blocker {
   std::vector<std::uint32_t> ids;
 };
 
+// A blocker that survived culling (admit.hpp), with its occluder's index.
+template <class K, std::size_t n>
+struct AdmittedBlocker {
+  std::uint32_t occluder;
+  Blocker<K, n> blocker;
+};
+
 namespace detail {
 
 template <class K, std::size_t n>

@@ -7,6 +7,11 @@
 // visible leaves are P_AB - U P_ABOi. A node's hyperplane is planes[plane];
 // sources[plane] says which occluder flat it is dual to, so a stored tree can
 // be rebuilt from the input faces (serialize.hpp).
+//
+// A tree may be unfinished (lazy.hpp): a visible leaf that still has
+// blockers to take is pending, pending[id] the index of its next blocker in
+// blockers[piece]. Its label is visible only for the blockers before that;
+// the from-point query (region.hpp) takes the rest itself.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -37,6 +42,7 @@ struct BuildOptions {
   bool skip_uncut = true;  // insert no hyperplane into a cell it does not cut
   bool prune = true;       // stop at cells proven to hold no real line
   bool order = true;       // insert the occluders blocking most of the shaft first (occluder_order.hpp)
+  bool nearest_a = false;  // with order: those nearest A first instead (front to back from a light)
 };
 
 struct BuildStats {
@@ -44,7 +50,11 @@ struct BuildStats {
   std::size_t culled_shaft = 0;  // ... whose blocked set misses the piece's cone
   std::size_t inner_nodes = 0, leaves = 0;
   std::size_t visible_leaves = 0, occluded_leaves = 0, empty_leaves = 0;
+  std::size_t pending_leaves = 0;  // visible leaves with blockers still to take
 };
+
+// pending[id] of a leaf that takes no more blockers.
+inline constexpr std::uint32_t no_pending = UINT32_MAX;
 
 template <class K, std::size_t n>
 struct VisibilityStructure {
@@ -61,20 +71,29 @@ struct VisibilityStructure {
   // The cell of every leaf (by node index); absent after loading until
   // rebuild_cells() runs.
   std::vector<std::optional<LineCone<K, n>>> cells;
+  // By node: the next blocker of a pending leaf, else no_pending; empty
+  // when no leaf is pending. The blockers of each piece, in the order the
+  // builder takes them, are kept while some leaf is pending.
+  std::vector<std::uint32_t> pending;
+  std::vector<std::vector<AdmittedBlocker<K, n>>> blockers;
   BuildOptions options;
   BuildStats stats;
+
+  bool is_pending(std::uint32_t id) const { return id < pending.size() && pending[id] != no_pending; }
 };
 
 template <class K, std::size_t n>
 void count_nodes(VisibilityStructure<K, n>& s) {
   BuildStats& st = s.stats;
-  st.inner_nodes = st.leaves = st.visible_leaves = st.occluded_leaves = st.empty_leaves = 0;
-  for (const auto& node : s.nodes) {
+  st.inner_nodes = st.leaves = st.visible_leaves = st.occluded_leaves = st.empty_leaves = st.pending_leaves = 0;
+  for (std::uint32_t id = 0; id < s.nodes.size(); ++id) {
+    const BspNode& node = s.nodes[id];
     if (!node.leaf()) {
       ++st.inner_nodes;
       continue;
     }
     ++st.leaves;
+    if (s.is_pending(id)) ++st.pending_leaves;
     if (node.label == Label::Visible) ++st.visible_leaves;
     if (node.label == Label::Occluded) ++st.occluded_leaves;
     if (node.label == Label::Empty) ++st.empty_leaves;

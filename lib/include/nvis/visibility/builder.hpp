@@ -17,10 +17,11 @@
 // other parts visible, and labels what remains occluded. New cells proven to
 // hold no real line (grassmann.hpp) become empty leaves and are never split
 // again. A hyperplane shared by several occluders (a common edge) is stored
-// once (plane_table.hpp), and a cell below a node on it knows its side.
-// Which planes are one is settled blocker by blocker, in the blockers'
-// order (DistinctPlanes), so the tree does not depend on the order of the
-// walk.
+// once per piece (plane_table.hpp), and a cell below a node on it knows
+// its side. Which planes are one is settled blocker by blocker, in the
+// blockers' order (DistinctPlanes), and a class is stored as its first
+// member, so neither the tree nor its plane vectors depend on the order in
+// which leaves are visited: a lazy tree (lazy.hpp) is a part of the whole.
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -43,70 +44,117 @@ template <class K, std::size_t n>
 class BspBuilder {
  public:
   using Cell = LineCone<K, n>;
+  using Admitted = AdmittedBlocker<K, n>;
   static constexpr std::uint32_t none = UINT32_MAX;
   explicit BspBuilder(VisibilityStructure<K, n>& s) : s_(s) {}
 
-  // `given[p]`, when present, is admitted_blockers(s, p, s.stats), already
-  // computed (and counted) by the caller. Depth-first: a leaf takes the
-  // blockers in order and each visible part of it goes on to the next, so a
-  // leaf is done (occluded, or visible after the last blocker) long before
-  // the tree is. `done(p, id)` is told each done leaf; when it returns true
-  // the build stops there, with the tree unfinished, and build returns
-  // false.
+  // The root of every piece, pending on its first blocker. `given[p]`,
+  // when present, is admitted_blockers(s, p, s.stats), already computed (and
+  // counted) by the caller.
+  void start(std::vector<std::vector<Admitted>> given) {
+    for (std::uint32_t p = 0; p < s_.shaft.pieces.size(); ++p) {
+      s_.blockers.push_back(p < given.size() ? std::move(given[p]) : admitted_blockers<K, n>(s_, p, s_.stats));
+      classes_.emplace_back();
+      piece_ = p;
+      const std::uint32_t root = add_leaf(s_.shaft.pieces[p].cone, none);
+      s_.roots.push_back(root);
+      if (s_.nodes[root].label == Label::Visible && !s_.blockers[p].empty()) s_.pending[root] = 0;
+    }
+  }
+
+  // Depth-first: a leaf takes the blockers in order and each visible part
+  // of it goes on to the next, so a leaf is done (occluded, or visible after
+  // the last blocker) long before the tree is. `done(p, id)` is told each
+  // done leaf; when it returns true the build stops there, with the tree
+  // unfinished (its leaves still pending), and build returns false.
   template <class Done>
-  bool build(std::vector<std::vector<AdmittedBlocker<K, n>>> given, Done&& done) {
+  bool build(std::vector<std::vector<Admitted>> given, Done&& done) {
+    start(std::move(given));
     bool finished = true;
-    for (std::uint32_t p = 0; p < s_.shaft.pieces.size() && finished; ++p) {
-      s_.roots.push_back(add_leaf(s_.shaft.pieces[p].cone, none));
-      const auto blockers = p < given.size() ? std::move(given[p]) : admitted_blockers<K, n>(s_, p, s_.stats);
-      finished = build_piece(p, blockers, done);
+    for (std::uint32_t p = 0; p < s_.roots.size() && finished; ++p) finished = finish_piece(p, done);
+    if (finished) {
+      s_.pending.clear();
+      s_.blockers.clear();
     }
     count_nodes(s_);
     return finished;
   }
 
- private:
-  using Admitted = AdmittedBlocker<K, n>;
+  // Inserts the next blocker of pending leaf `leaf`: it becomes an inner
+  // node, or occluded, or stays visible; every visible leaf it leaves
+  // (visible(), in order) is pending on the blocker after, if any. The
+  // same insertions in any order of leaves give the same tree, so a lazy
+  // tree (lazy.hpp) grows into the one build() makes.
+  void advance(std::uint32_t leaf) {
+    const std::uint32_t p = node_piece_[leaf], k = s_.pending[leaf];
+    s_.pending[leaf] = no_pending;
+    const std::size_t first = s_.nodes.size();
+    select(p, s_.blockers[p][k], resolved(p, k));
+    insert(leaf);
+    const std::uint32_t next = k + 1 < s_.blockers[p].size() ? k + 1 : no_pending;
+    for (const std::uint32_t v : visible_) s_.pending[v] = next;
+    if (drop_done_cells_) drop_done(leaf, first);
+  }
 
+  const std::vector<std::uint32_t>& visible() const { return visible_; }
+
+  // Whether advance() frees the cells of the leaves it leaves done, which
+  // no later insertion needs (a renderer keeps only planes and labels).
+  void drop_done_cells(bool on) { drop_done_cells_ = on; }
+
+ private:
+  // Builds piece p's tree to its done leaves, depth-first (build()).
   template <class Done>
-  bool build_piece(std::uint32_t p, const std::vector<Admitted>& blockers, Done& done) {
-    // Blockers are resolved in their order, each when a leaf first reaches
-    // it, so every walk resolves the same planes alike, and blockers that no
-    // leaf reaches (all occluded before) cost no exact plane key. A deque:
-    // select() keeps a pointer to an element while later ones are added.
-    std::deque<std::vector<SamePlane>> refs;
-    const auto resolved = [&](std::size_t k) -> const std::vector<SamePlane>& {
-      for (; refs.size() <= k; stored_.resize(distinct_.size())) {
-        refs.emplace_back();
-        const Admitted& a = blockers[refs.size() - 1];
-        for (std::size_t j = 0; j < a.blocker.planes.size(); ++j)
-          refs.back().push_back(distinct_.resolve(a.blocker.planes[j], flat_of(a, j)));
-      }
-      return refs[k];
-    };
-    // Leaves waiting for their next blocker, with its index: a stack, so
-    // the walk is depth-first.
-    std::vector<std::pair<std::uint32_t, std::size_t>> waiting;
-    if (s_.nodes[s_.roots.back()].label == Label::Visible) waiting.emplace_back(s_.roots.back(), 0);
+  bool finish_piece(std::uint32_t p, Done& done) {
+    std::vector<std::uint32_t> waiting;
+    if (s_.nodes[s_.roots[p]].label == Label::Visible) waiting.push_back(s_.roots[p]);
     const auto occluded = [this](std::size_t id) {
       return s_.nodes[id].leaf() && s_.nodes[id].label == Label::Occluded;
     };
     while (!waiting.empty()) {
-      const auto [leaf, k] = waiting.back();
+      const std::uint32_t leaf = waiting.back();
       waiting.pop_back();
-      if (k == blockers.size()) {
+      if (!s_.is_pending(leaf)) {
         if (done(p, leaf)) return false;
         continue;
       }
-      select(p, blockers[k], resolved(k));
       const std::size_t first = s_.nodes.size();
-      insert(leaf);
+      advance(leaf);
       if (occluded(leaf) && done(p, leaf)) return false;
       for (std::size_t id = first; id < s_.nodes.size(); ++id)
         if (occluded(id) && done(p, std::uint32_t(id))) return false;
-      for (auto it = visible_.rbegin(); it != visible_.rend(); ++it) waiting.emplace_back(*it, k + 1);
+      for (auto it = visible_.rbegin(); it != visible_.rend(); ++it) waiting.push_back(*it);
     }
     return true;
+  }
+
+  // The classes of blocker k's planes among piece p's planes so far.
+  // Blockers are resolved in their order, each when a leaf first reaches
+  // it, so every walk (the whole build's, a lazy tree's) finds the same
+  // classes with the same first members, and blockers that no leaf reaches
+  // (all occluded before) cost no exact plane key.
+  const std::vector<SamePlane>& resolved(std::uint32_t p, std::size_t k) {
+    PieceClasses& c = classes_[p];
+    while (c.refs.size() <= k) {
+      const std::uint32_t b = std::uint32_t(c.refs.size());
+      c.refs.emplace_back();
+      const Admitted& a = s_.blockers[p][b];
+      for (std::uint32_t j = 0; j < a.blocker.planes.size(); ++j) {
+        c.refs.back().push_back(c.distinct.resolve(a.blocker.planes[j], flat_of(a, j)));
+        if (c.distinct.size() > c.stored.size()) c.stored.push_back({-1, b, j});
+      }
+    }
+    return c.refs[k];
+  }
+
+  // The cells of the leaves that advance() left done: `leaf` and the nodes
+  // from `first` on.
+  void drop_done(std::uint32_t leaf, std::size_t first) {
+    const auto release = [this](std::size_t id) {
+      if (s_.nodes[id].leaf() && !s_.is_pending(std::uint32_t(id))) s_.cells[id].reset();
+    };
+    release(leaf);
+    for (std::size_t id = first; id < s_.nodes.size(); ++id) release(id);
   }
 
   // The flat that plane j of a is dual to, when it is one of the occluder's
@@ -123,16 +171,18 @@ class BspBuilder {
     piece_ = p;
     occluder_ = a.occluder;
     refs_ = &refs;
+    stored_ = &classes_[p].stored;
     visible_.clear();
   }
 
   // Where the class of the current blocker's plane k is stored in s_.planes
-  // (nullopt before its first node), with the sign of plane k against it.
+  // (nullopt before its first node), with the sign of plane k against it
+  // (the stored plane is the class's first member).
   std::optional<SamePlane> stored(std::size_t k) const {
     const SamePlane& r = (*refs_)[k];
-    const Stored& at = stored_[r.index];
+    const Stored& at = (*stored_)[r.index];
     if (at.index < 0) return std::nullopt;
-    return SamePlane{std::uint32_t(at.index), r.sign * at.sign};
+    return SamePlane{std::uint32_t(at.index), r.sign};
   }
 
   // The side of plane g that the cell of `leaf` lies on, when an ancestor
@@ -267,16 +317,14 @@ class BspBuilder {
     if (s_.nodes[leaf].label == Label::Visible) visible_.push_back(leaf);
   }
 
-  // The hyperplane that the blocker's plane k is stored as, and whether it
-  // is stored with the opposite orientation.
+  // The hyperplane that the blocker's plane k is stored as (its class's
+  // first member, stored or not yet), and whether that has the opposite
+  // orientation.
   const LineVec<K, n>& plane_vec(std::size_t k) const {
-    const auto same = stored(k);
-    return same ? s_.planes[same->index] : blocker_->planes[k];
+    const Stored& at = (*stored_)[(*refs_)[k].index];
+    return s_.blockers[piece_][at.blocker].blocker.planes[at.plane];
   }
-  bool flipped(std::size_t k) const {
-    const auto same = stored(k);
-    return same && same->sign < 0;
-  }
+  bool flipped(std::size_t k) const { return (*refs_)[k].sign < 0; }
 
   // Make `leaf` an inner node on the step's plane, with the step's parts as
   // children (an empty leaf for a missing part); returns the children on
@@ -300,36 +348,49 @@ class BspBuilder {
     if (!cell || (s_.options.prune && misses_grassmannian<K, n>(*cell))) node.label = Label::Empty;
     s_.nodes.push_back(node);
     s_.cells.push_back(node.label == Label::Empty ? std::nullopt : std::move(cell));
+    s_.pending.push_back(no_pending);
     parent_.push_back(parent);
+    node_piece_.push_back(piece_);
     return id;
   }
 
-  // Stores plane k's class at its first node, as plane k itself.
+  // Stores plane k's class at its first node, as the class's first member
+  // (which does not depend on the walk, so neither does the stored vector).
   std::int32_t plane_index(std::size_t k) {
-    const SamePlane& r = (*refs_)[k];
-    Stored& at = stored_[r.index];
+    Stored& at = (*stored_)[(*refs_)[k].index];
     if (at.index < 0) {
-      at = {static_cast<std::int32_t>(s_.planes.size()), r.sign};
-      s_.planes.push_back(blocker_->planes[k]);
-      s_.sources.push_back({piece_, occluder_, blocker_->ids[k]});
+      const Admitted& first = s_.blockers[piece_][at.blocker];
+      at.index = static_cast<std::int32_t>(s_.planes.size());
+      s_.planes.push_back(first.blocker.planes[at.plane]);
+      s_.sources.push_back({piece_, first.occluder, first.blocker.ids[at.plane]});
     }
     return at.index;
   }
 
-  // A class of equal planes in s_.planes: its index (-1 before its first
-  // node) and the sign of the stored plane against the class's first member.
+  // A class of equal planes of one piece: its index in s_.planes (-1 before
+  // its first node) and its first member, plane `plane` of blocker `blocker`.
   struct Stored {
     std::int32_t index = -1;
-    int sign = 1;
+    std::uint32_t blocker = 0, plane = 0;
+  };
+
+  // A piece's classes of planes (resolved()): the deque's elements stay
+  // put (select() keeps a pointer to one) while later ones are added.
+  struct PieceClasses {
+    DistinctPlanes<K, n> distinct;
+    std::vector<Stored> stored;
+    std::deque<std::vector<SamePlane>> refs;
   };
 
   VisibilityStructure<K, n>& s_;
   const Blocker<K, n>* blocker_ = nullptr;
   const std::vector<SamePlane>* refs_ = nullptr;  // the current blocker's planes' classes
-  DistinctPlanes<K, n> distinct_;
-  std::vector<Stored> stored_;         // by class
-  std::vector<std::uint32_t> parent_;  // by node id
+  std::vector<Stored>* stored_ = nullptr;         // ... of its piece
+  std::vector<std::uint32_t> parent_;      // by node id
+  std::vector<std::uint32_t> node_piece_;  // by node id
+  std::deque<PieceClasses> classes_;       // by piece
   std::uint32_t piece_ = 0, occluder_ = 0;
+  bool drop_done_cells_ = false;
   std::vector<std::uint32_t> visible_;
 };
 

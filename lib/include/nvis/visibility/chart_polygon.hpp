@@ -36,6 +36,9 @@ struct ChartVertex {
   std::int32_t corner = -1;  // index of the root corner, or -1: the meet of a and b
   ChartLine a, b;
   ChartLine next;  // the line of the edge to the next vertex
+  // The input point whose image from p this vertex is, when a and b are
+  // planes of two flats through it (region_filter.hpp), else -1.
+  std::int32_t point = -1;
 };
 
 using ChartPolygon = boost::container::small_vector<ChartVertex, 12>;
@@ -70,10 +73,11 @@ inline std::array<Interval, 3> chart_crossing(const ChartVertex& v, const Interv
 // vertex to both, whose next edge is the cut in the part the edge leaves.
 // A crossing computed from a dot product whose interval held zero encloses
 // the point only loosely (its weights' intervals hold zero too): `refine`
-// replaces its enclosure by that of its exact value.
-template <class Refine>
+// replaces its enclosure by that of its exact value. meet(a, b) names the
+// input point that the lines a and b both pass through the image of, or -1.
+template <class Refine, class Meet>
 void clip(const ChartPolygon& r, const ChartSigns& s, ChartLine cut, ChartPolygon* pos, ChartPolygon* neg,
-          Refine refine) {
+          Refine refine, Meet meet) {
   const std::size_t m = r.size();
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t j = (i + 1) % m;
@@ -87,6 +91,7 @@ void clip(const ChartPolygon& r, const ChartSigns& s, ChartLine cut, ChartPolygo
     }
     if (si * sj >= 0) continue;
     ChartVertex w{detail::chart_crossing(r[i], s.dot[i], si, r[j], s.dot[j]), -1, r[i].next, cut, r[i].next};
+    w.point = meet(r[i].next, cut);
     if (s.exact[i] || s.exact[j]) refine(w);
     // Leaving side si along r[i].next, the part of side si turns onto the cut.
     ChartVertex leave = w, enter = w;

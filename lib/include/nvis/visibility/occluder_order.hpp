@@ -118,4 +118,24 @@ std::vector<std::uint32_t> occluder_order(const std::vector<Point<n>>& a, const 
   return order;
 }
 
+// Indices of `occluders`, the nearest to A first: their centroids' distance
+// to A's centroid, in doubles (ties keep the input order). From an area
+// light, this is the order in which its lines meet the occluders, so the
+// occluders it hides behind nearer ones meet cells already occluded and
+// split nothing: on a scanned mesh over a ground, half the build time of
+// the biggest-blockers order and a fifth of its nodes (docs/shadows.md).
+template <std::size_t n>
+std::vector<std::uint32_t> nearest_order(const std::vector<Point<n>>& a, const std::vector<Face<n>>& occluders) {
+  const Point<n> c = detail::sample_points<n>(a)[0];
+  std::vector<double> d(occluders.size(), 0);
+  for (std::size_t o = 0; o < occluders.size(); ++o) {
+    const Point<n> m = detail::sample_points<n>(occluders[o].vertices)[0];
+    for (std::size_t k = 0; k < n; ++k) d[o] += (m[k] - c[k]) * (m[k] - c[k]);
+  }
+  std::vector<std::uint32_t> order(occluders.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return d[x] < d[y]; });
+  return order;
+}
+
 }  // namespace nvis

@@ -16,9 +16,15 @@
 // h . (x ^ p') has the sign of h . (x ^ d). Only if that vanishes too is
 // the node decided towards B's centroid c, by the sign of h . (x ^ c).
 //
+// A pending leaf of an unfinished tree (bsp.hpp, lazy.hpp) holds lines that
+// its blockers from pending[id] on may still block: a query either lets
+// `expand` insert them into the tree (the lazy tree's growth, one thread at
+// a time), or subtracts them from its region itself, splitting it by their
+// planes as the builder would split the leaf (through_blockers).
+//
 // RegionQuery precomputes the chart and the root regions once; query() is
 // const and allocates only its own data, so one RegionQuery serves many
-// threads. In 3-space a certified kernel's query first runs the interval
+// threads (when no query expands the tree). In 3-space a certified kernel's query first runs the interval
 // filter of region_filter.hpp, which gives the same pieces without the
 // kernel's lazily exact constructions, and falls back to the descent below
 // only when a sign is uncertain.
@@ -26,6 +32,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -54,6 +62,8 @@ class RegionQuery {
   using ChartVec = typename K::template Vec<n>;
   using Region = Cone<n, K>;
   using Filter = typename FilterFor<K, n>::type;
+  // Inserts the next blocker of pending leaf `id` into the tree.
+  using Expand = std::function<void(std::uint32_t id)>;
 
   // `canonical`: round output vertices from exact values (rounded()), so
   // that every certified kernel prints the same doubles. `filter`: run the
@@ -79,15 +89,23 @@ class RegionQuery {
     return query_near(p);
   }
 
+  // After `expand` grew the tree: the filter's data for the new planes.
+  void sync() {
+    if constexpr (!std::is_same_v<Filter, std::monostate>)
+      if (filter_) filter_->sync();
+  }
+
   // The same without the exact on-B test, for a point that lies on B only up
   // to rounding (a renderer's hit point recomputed in doubles on B's plane,
   // which a double can rarely hit exactly): the part of A seen along the
   // lines x ^ p, x in A, which the tree classifies as it would any line.
-  VisibleRegion<n> query_near(const Point<n>& p) const {
+  // `expand`, when given, grows a lazy tree where the walk meets a pending
+  // leaf, and must be followed by sync() before another thread queries.
+  VisibleRegion<n> query_near(const Point<n>& p, const Expand* expand = nullptr) const {
     if (!is_finite<n>(p)) throw Error("point.finite", "the point has a NaN or infinite coordinate");
     if constexpr (!std::is_same_v<Filter, std::monostate>)
       if (filter_)
-        if (const auto polygons = filter_->visible(p)) return from_filter(*polygons);
+        if (const auto polygons = filter_->visible(p, expand)) return from_filter(*polygons);
     const HVec<K, n> P = point_vec<K, n>(p);
     const Sign ap = K::sign_dot(s_.shaft.ha, P);
     VisibleRegion<n> out;
@@ -98,7 +116,8 @@ class RegionQuery {
       if (ap == Sign::Zero ? piece.sigma_a < 0 : to_int(ap) != piece.sigma_a) continue;
       std::optional<Region> r = roots_[k];
       if (s_.shaft.cones_in_pair[piece.pair] > 1) r = chart_.clip_to_cone(*r, piece.cone, P);
-      if (r) descend(s_.roots[k], *r, P, piece.sigma_b, seen);
+      const Walk w{P, piece.sigma_b, std::uint32_t(k), expand};
+      if (r) descend(s_.roots[k], *r, w, seen);
     }
     for (const auto& r : seen) {
       out.regions.push_back(lift(r));
@@ -121,15 +140,20 @@ class RegionQuery {
       throw Error("point.not_on_face", "the point is not on face B, whose lines to A the structure holds");
   }
 
-  ChartVec restricted(std::size_t plane, const HVec<K, n>& P) const {
-    return chart_.covector(through_point<K, n>(s_.planes[plane], P));
-  }
+  // One walk down a piece's tree: the query point, the piece, and what to
+  // do at pending leaves.
+  struct Walk {
+    const HVec<K, n>& P;
+    int sigma_b;
+    std::uint32_t piece;
+    const Expand* expand;
+  };
 
   // The direction d of H_O with sigma_b beta(d) < 0 (a point at infinity):
   // minus sigma_b times the part of beta's normal orthogonal to omega's,
   // |w|^2 b - (b . w) w, which is not zero since H_O is not parallel to
   // H_B (else O would lie in H_B or miss the wedge, and be culled).
-  HVec<K, n> across_b(std::size_t occluder, int sigma_b) const {
+  HVec<K, n> across_b(std::uint32_t occluder, int sigma_b) const {
     return K::template apply<n + 1>(
         [sigma_b](auto, const auto& w, const auto& b) {
           using T = std::decay_t<decltype(w[0])>;
@@ -144,32 +168,77 @@ class RegionQuery {
           d[n] = T(0);
           return d;
         },
-        hyperplane_covector<K, n>(s_.occluders[s_.sources[occluder].occluder]), s_.shaft.hb);
+        hyperplane_covector<K, n>(s_.occluders[occluder]), s_.shaft.hb);
   }
 
-  void descend(std::uint32_t id, const Region& r, const HVec<K, n>& P, int sigma_b,
-               std::vector<Region>& seen) const {
-    const BspNode& node = s_.nodes[id];
+  // The side of h (a flat of `occluder`) that region r lies on, +1 or -1,
+  // or 0 when h cuts it, with its parts in `cut`. Where h holds every line
+  // of the region, the side is that of the moved point p' (class comment).
+  int side(const LineVec<K, n>& h, std::uint32_t occluder, const Region& r, const Walk& w,
+           std::optional<SplitResult<n, K>>& cut) const {
+    ChartVec u = chart_.covector(through_point<K, n>(h, w.P));
+    Sides sd = sides_of<K, n>(u, r.vertices());
+    if (!sd.positive && !sd.negative) {
+      u = chart_.covector(through_point<K, n>(h, across_b(occluder, w.sigma_b)));
+      sd = sides_of<K, n>(u, r.vertices());
+    }
+    if (!sd.positive && !sd.negative) {
+      u = chart_.covector(through_point<K, n>(h, *centroid_));
+      sd = sides_of<K, n>(u, r.vertices());
+    }
+    if (!sd.negative) return 1;
+    if (!sd.positive) return -1;
+    cut = split(r, u);
+    return 0;
+  }
+
+  void descend(std::uint32_t id, const Region& r, const Walk& w, std::vector<Region>& seen) const {
+    const BspNode node = s_.nodes[id];  // a copy: expanding grows the nodes
     if (node.leaf()) {
-      if (node.label == Label::Visible) seen.push_back(r);
+      if (!s_.is_pending(id)) {
+        if (node.label == Label::Visible) seen.push_back(r);
+      } else if (w.expand) {
+        (*w.expand)(id);
+        descend(id, r, w, seen);
+      } else {
+        through_blockers(s_.pending[id], r, w, seen);
+      }
       return;
     }
     const auto plane = static_cast<std::size_t>(node.plane);
-    ChartVec u = restricted(plane, P);
-    Sides sd = sides_of<K, n>(u, r.vertices());
-    if (!sd.positive && !sd.negative) {
-      u = restricted(plane, across_b(plane, sigma_b));
-      sd = sides_of<K, n>(u, r.vertices());
-    }
-    if (!sd.positive && !sd.negative) {
-      u = restricted(plane, *centroid_);
-      sd = sides_of<K, n>(u, r.vertices());
-    }
-    if (!sd.negative) return descend(node.pos, r, P, sigma_b, seen);
-    if (!sd.positive) return descend(node.neg, r, P, sigma_b, seen);
-    auto parts = split(r, u);
-    descend(node.pos, *parts.positive, P, sigma_b, seen);
-    descend(node.neg, *parts.negative, P, sigma_b, seen);
+    std::optional<SplitResult<n, K>> cut;
+    const int t = side(s_.planes[plane], s_.sources[plane].occluder, r, w, cut);
+    if (t > 0) return descend(node.pos, r, w, seen);
+    if (t < 0) return descend(node.neg, r, w, seen);
+    descend(node.pos, *cut->positive, w, seen);
+    descend(node.neg, *cut->negative, w, seen);
+  }
+
+  // The part of region r (a pending leaf's) that blockers k on of the
+  // piece leave visible: each blocker's two classes (blocker.hpp) are cut
+  // off as the builder's insert_plain cuts them from a cell.
+  void through_blockers(std::size_t k, const Region& r, const Walk& w, std::vector<Region>& seen) const {
+    const auto& blockers = s_.blockers[w.piece];
+    if (k == blockers.size()) return seen.push_back(r);
+    std::optional<SplitResult<n, K>> cut;
+    const int t = side(blockers[k].blocker.planes[0], blockers[k].occluder, r, w, cut);
+    if (t >= 0) chain(k, 1, 1, t > 0 ? r : *cut->positive, w, seen);
+    if (t <= 0) chain(k, 1, -1, t < 0 ? r : *cut->negative, w, seen);
+  }
+
+  // The part of r on side `sign` of blocker k's planes 0..j-1: its parts
+  // off the side of plane j on are visible to blocker k.
+  void chain(std::size_t k, std::size_t j, int sign, const Region& r, const Walk& w,
+             std::vector<Region>& seen) const {
+    const auto& a = s_.blockers[w.piece][k];
+    if (j == a.blocker.planes.size()) return;  // inside every plane: blocked
+    std::optional<SplitResult<n, K>> cut;
+    const int t = side(a.blocker.planes[j], a.occluder, r, w, cut) * sign;
+    if (t > 0) return chain(k, j + 1, sign, r, w, seen);
+    if (t < 0) return through_blockers(k + 1, r, w, seen);
+    const auto& kept = sign > 0 ? cut->positive : cut->negative;
+    through_blockers(k + 1, *(sign > 0 ? cut->negative : cut->positive), w, seen);
+    chain(k, j + 1, sign, *kept, w, seen);
   }
 
   auto filter_roots() const {

@@ -19,6 +19,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -36,7 +38,7 @@ namespace nvis {
 // Kernels that can give an interval enclosure of a vector (the certified ones).
 template <class K>
 concept EnclosingKernel = requires(const typename K::template Vec<4>& v) {
-  K::template enclosure<4>(v);
+  K::template first_enclosure<4>(v);
 };
 
 template <EnclosingKernel K>
@@ -60,12 +62,12 @@ class PolygonFilter {
 
   // `drop`, `sign`: the chart of H_A (RegionQuery::chart_covector).
   PolygonFilter(const VisibilityStructure<K, 3>& s, std::size_t drop, int sign, std::vector<Root> roots)
-      : s_(s), ha_(K::template enclosure<4>(s.shaft.ha)), drop_(drop), sign_(sign), roots_(std::move(roots)) {
+      : s_(s), ha_(K::template first_enclosure<4>(s.shaft.ha)), drop_(drop), sign_(sign), roots_(std::move(roots)) {
     RoundingGuard guard;
     planes_.reserve(s.planes.size());
-    for (const auto& h : s.planes) planes_.push_back(restriction(K::template enclosure<6>(h)));
+    for (std::size_t i = 0; i < s.planes.size(); ++i) add_plane(i);
     for (auto& r : roots_) {
-      for (const auto& h : r.cone) r.cone_maps.push_back(restriction(K::template enclosure<6>(h)));
+      for (const auto& h : r.cone) r.cone_maps.push_back(restriction(K::template first_enclosure<6>(h)));
       for (std::uint32_t i = 0; i < r.corners.size(); ++i)
         r.polygon.push_back(
             {nvis::enclosure<3>(r.corners[i]), std::int32_t(i), {}, {}, {ChartLine::Kind::RootEdge, i}});
@@ -74,6 +76,46 @@ class PolygonFilter {
 
   // vertex_exact() orients a meet of two lines by its last chart
   // coordinate, so the corners must be points with a positive one.
+  // The restrictions of the planes a lazy tree's growth added.
+  void sync() {
+    RoundingGuard guard;
+    for (std::size_t i = planes_.size(); i < s_.planes.size(); ++i) add_plane(i);
+  }
+
+  // Plane i's restriction, and the input points of its flat when it is an
+  // occluder's boundary flat (for the concurrent lines of Query::signs).
+  void add_plane(std::size_t i) {
+    planes_.push_back(restriction(K::template first_enclosure<6>(s_.planes[i])));
+    std::array<std::int32_t, 2> ids{-1, -1};
+    const PlaneSource& src = s_.sources[i];
+    const auto& boundary = s_.occluders[src.occluder].boundary;
+    if (src.flat < boundary.size() && affine_points<3>(boundary[src.flat].points))
+      for (std::size_t k = 0; k < 2; ++k) ids[k] = point_id(boundary[src.flat].points[k]);
+    plane_points_.push_back(ids);
+  }
+
+  std::int32_t point_id(const HPoint<3>& h) {
+    const auto [it, added] = point_ids_.emplace(Point<3>{h[0], h[1], h[2]}, std::int32_t(point_ids_.size()));
+    return it->second;
+  }
+
+  // The input point whose image both lines pass through, or -1.
+  std::int32_t meet(ChartLine a, ChartLine b) const {
+    if (a.kind != ChartLine::Kind::Plane || b.kind != ChartLine::Kind::Plane) return -1;
+    const auto& pa = plane_points_[a.index];
+    const auto& pb = plane_points_[b.index];
+    for (const std::int32_t x : pa)
+      if (x >= 0 && (x == pb[0] || x == pb[1])) return x;
+    return -1;
+  }
+
+  // Does line l's flat pass through input point x?
+  bool through(ChartLine l, std::int32_t x) const {
+    if (x < 0 || l.kind != ChartLine::Kind::Plane) return false;
+    const auto& pl = plane_points_[l.index];
+    return pl[0] == x || pl[1] == x;
+  }
+
   static bool applies(const std::vector<Root>& roots) {
     for (const auto& r : roots)
       for (const auto& c : r.corners)
@@ -81,10 +123,14 @@ class PolygonFilter {
     return true;
   }
 
+  // Inserts the next blocker of a pending leaf (RegionQuery::Expand).
+  using Expand = std::function<void(std::uint32_t id)>;
+
   // The visible polygons from p (as RegionQuery::query_near), or nothing
-  // when the query must take RegionQuery's degenerate branch.
-  std::optional<std::vector<ChartPolygon>> visible(const Point<3>& p) const {
-    Query q{*this, p};
+  // when the query must take RegionQuery's degenerate branch, or meets a
+  // pending leaf (bsp.hpp) without `expand`.
+  std::optional<std::vector<ChartPolygon>> visible(const Point<3>& p, const Expand* expand = nullptr) const {
+    Query q{*this, p, expand};
     RoundingGuard guard;
     const Sign ap =
         q.sign_of(dot(ha_, q.P), [&] { return Exact::sign_dot<4>(K::exact(s_.shaft.ha), q.exact_p()); });
@@ -116,9 +162,10 @@ class PolygonFilter {
     std::optional<ExactVector<4>> P_exact;
     // Stable references; created on the first exact sign (most queries have none).
     std::unique_ptr<std::deque<std::pair<ChartLine, ExactVector<3>>>> exact_lines;
+    const Expand* expand;
 
-    Query(const PolygonFilter& filter, const Point<3>& p)
-        : f(filter), P{Interval(p[0]), Interval(p[1]), Interval(p[2]), Interval(1)} {}
+    Query(const PolygonFilter& filter, const Point<3>& p, const Expand* e)
+        : f(filter), P{Interval(p[0]), Interval(p[1]), Interval(p[2]), Interval(1)}, expand(e) {}
 
     const ExactVector<4>& exact_p() {
       if (!P_exact) P_exact = point_vec<Exact, 3>(Point<3>{P[0].inf(), P[1].inf(), P[2].inf()});
@@ -179,6 +226,10 @@ class PolygonFilter {
       return w;
     }
 
+    auto meeter() const {
+      return [this](ChartLine a, ChartLine b) { return f.meet(a, b); };
+    }
+
     auto refiner(std::size_t root) {
       return [this, root](ChartVertex& w) { w.iv = nvis::enclosure<3>(vertex_exact(w, root)); };
     }
@@ -187,6 +238,15 @@ class PolygonFilter {
       const auto u = line_iv(l, root);
       ChartSigns s;
       for (const ChartVertex& v : r) {
+        // The image of an input point lies on every line of a flat through
+        // that point: an exact zero, common on meshes (edges share
+        // vertices), that intervals could only leave to exact arithmetic.
+        if (f.through(l, v.point)) {
+          s.dot.push_back(Interval(0));
+          s.sign.push_back(0);
+          s.exact.push_back(false);
+          continue;
+        }
         const Interval d = dot(u, v.iv);
         s.exact.push_back(!interval_sign(d).certain);
         const Sign t = sign_of(d, [&] {
@@ -211,16 +271,24 @@ class PolygonFilter {
       if (!s->positive) return empty = true;
       if (!s->negative) return true;
       ChartPolygon out;
-      clip(r, *s, l, &out, nullptr, refiner(root));
+      clip(r, *s, l, &out, nullptr, refiner(root), meeter());
       r = std::move(out);
       return true;
     }
 
     bool descend(std::uint32_t id, const ChartPolygon& r, std::size_t root, std::vector<ChartPolygon>& seen) {
-      const BspNode& node = f.s_.nodes[id];
+      const BspNode node = f.s_.nodes[id];  // a copy: expanding grows the nodes
       if (node.leaf()) {
-        if (node.label == Label::Visible) seen.push_back(r);
-        return true;
+        if (!f.s_.is_pending(id)) {
+          if (node.label == Label::Visible) seen.push_back(r);
+          return true;
+        }
+        if (!expand) return false;  // RegionQuery's walk takes the pending blockers
+        {
+          const NearestGuard nearest;  // the builder's plain double code
+          (*expand)(id);
+        }
+        return descend(id, r, root, seen);
       }
       const ChartLine l{ChartLine::Kind::Plane, std::uint32_t(node.plane)};
       const auto s = signs(l, r, root);
@@ -228,7 +296,7 @@ class PolygonFilter {
       if (!s->negative) return descend(node.pos, r, root, seen);
       if (!s->positive) return descend(node.neg, r, root, seen);
       ChartPolygon pos, neg;
-      clip(r, *s, l, &pos, &neg, refiner(root));
+      clip(r, *s, l, &pos, &neg, refiner(root), meeter());
       return descend(node.pos, pos, root, seen) && descend(node.neg, neg, root, seen);
     }
   };
@@ -291,6 +359,8 @@ class PolygonFilter {
 
   const VisibilityStructure<K, 3>& s_;
   std::vector<Restriction> planes_;
+  std::vector<std::array<std::int32_t, 2>> plane_points_;  // by plane: its flat's input points, or -1
+  std::map<Point<3>, std::int32_t> point_ids_;
   Iv4 ha_;
   std::size_t drop_ = 0;
   int sign_ = 1;

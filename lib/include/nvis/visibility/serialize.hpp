@@ -1,14 +1,16 @@
 #pragma once
 // A built visibility structure on disk, so a precomputation can be stored
-// and reused (issue 5, section 1). Version 2 layout, little-endian:
+// and reused. Version 3 layout, little-endian:
 //   "NVISVIS\0"  magic (8 bytes)       u32 version   u32 n
-//   u8 certified kernel                u8 x 4 build options (cull, skip_uncut,
-//                                      prune, order; version 1 had 3)
+//   u8 certified kernel                u8 x 5 build options (cull, skip_uncut,
+//                                      prune, order, nearest_a)
 //   faces: A, B, then u32 m occluders; each face u32 k points, k x n f64
 //   u32 pieces (must match the pieces the input gives)
 //   u32 planes, each (u32 piece, u32 occluder, u32 flat id of blocker.hpp)
 //   u32 roots, each u32 node;  u32 nodes, each (u32 plane + 1 or 0,
 //   u32 pos, u32 neg, u8 label)   u64 culled_empty, u64 culled_shaft
+//   u32 pending leaves of a lazy tree (lazy.hpp), each (u32 node, u32 next
+//   blocker); their blockers are admitted again from the input on reading
 //   u64 FNV-1a checksum of everything before it
 // Hyperplanes are stored by provenance and recomputed from the input points
 // on reading, so they are exact on any kernel; a certified kernel reads what
@@ -29,7 +31,7 @@
 namespace nvis {
 
 inline constexpr char visibility_magic[9] = "NVISVIS";
-inline constexpr std::uint32_t visibility_format_version = 2;
+inline constexpr std::uint32_t visibility_format_version = 3;
 
 namespace detail {
 
@@ -61,6 +63,7 @@ std::string serialize_visibility(const VisibilityStructure<K, n>& s) {
   w.u8(s.options.skip_uncut);
   w.u8(s.options.prune);
   w.u8(s.options.order);
+  w.u8(s.options.nearest_a);
   detail::write_face<n>(w, s.a_points);
   detail::write_face<n>(w, s.b_points);
   w.u32(static_cast<std::uint32_t>(s.occluder_points.size()));
@@ -83,6 +86,14 @@ std::string serialize_visibility(const VisibilityStructure<K, n>& s) {
   }
   w.u64(s.stats.culled_empty);
   w.u64(s.stats.culled_shaft);
+  std::vector<std::uint32_t> pending;
+  for (std::uint32_t id = 0; id < s.nodes.size(); ++id)
+    if (s.is_pending(id)) pending.push_back(id);
+  w.u32(static_cast<std::uint32_t>(pending.size()));
+  for (const std::uint32_t id : pending) {
+    w.u32(id);
+    w.u32(s.pending[id]);
+  }
   const std::uint64_t sum = bytes::fnv1a(w.data().data(), w.data().size());
   w.u64(sum);
   return w.data();
@@ -117,6 +128,37 @@ void read_tree(bytes::Reader& r, VisibilityStructure<K, n>& s) {
     if (root >= nodes) bytes::Reader::damaged("a root is not a node");
   s.stats.culled_empty = r.u64();
   s.stats.culled_shaft = r.u64();
+  const std::uint32_t pending = r.count(8);
+  if (pending > 0) s.pending.assign(nodes, no_pending);
+  for (std::uint32_t i = 0; i < pending; ++i) {
+    const std::uint32_t id = r.u32(), next = r.u32();
+    if (id >= nodes || !s.nodes[id].leaf() || s.nodes[id].label != Label::Visible || next == no_pending)
+      bytes::Reader::damaged("a pending leaf is not a visible leaf");
+    s.pending[id] = next;
+  }
+}
+
+// The blockers of a lazy tree's pieces, admitted again, and each pending
+// leaf's next blocker checked against its piece's.
+template <class K, std::size_t n>
+void readmit_blockers(VisibilityStructure<K, n>& s) {
+  if (s.pending.empty()) return;
+  BuildStats stats;
+  s.blockers = admitted_per_piece<K, n>(s, stats);
+  for (std::size_t p = 0; p < s.roots.size(); ++p) {
+    std::vector<std::uint32_t> stack{s.roots[p]};
+    while (!stack.empty()) {
+      const std::uint32_t id = stack.back();
+      stack.pop_back();
+      const BspNode& node = s.nodes[id];
+      if (!node.leaf()) {
+        stack.push_back(node.pos);
+        stack.push_back(node.neg);
+      } else if (s.is_pending(id) && s.pending[id] >= s.blockers[p].size()) {
+        bytes::Reader::damaged("a pending leaf names a blocker its piece does not have");
+      }
+    }
+  }
 }
 
 // Each plane again from the occluder flat it is dual to.
@@ -171,6 +213,7 @@ VisibilityStructure<K, n> deserialize_visibility(const std::string& data, bool w
   s.options.skip_uncut = r.u8();
   s.options.prune = r.u8();
   s.options.order = r.u8();
+  s.options.nearest_a = r.u8();
   s.a_points = detail::read_face<n>(r);
   s.b_points = detail::read_face<n>(r);
   s.occluder_points.resize(r.count(4));
@@ -183,6 +226,7 @@ VisibilityStructure<K, n> deserialize_visibility(const std::string& data, bool w
   detail::read_tree(r, s);
   if (!r.at_end()) bytes::Reader::damaged("it has bytes after its contents");
   detail::recompute_planes(s);
+  detail::readmit_blockers(s);
   count_nodes(s);
   if (with_cells) rebuild_cells(s);
   return s;
