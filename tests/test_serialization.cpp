@@ -88,16 +88,17 @@ TEST_CASE("damaged, truncated, foreign and mismatched files are errors") {
   CHECK(rule_of([&] { deserialize_visibility<Filtered, 3>(""); }) == "serialization.foreign");
   CHECK(rule_of([&] { deserialize_visibility<Filtered, 4>(data); }) == "serialization.dimension");
   CHECK(rule_of([&] { deserialize_visibility<Double, 3>(data); }) == "serialization.kernel");
-  // Version 2 added the `order` build option; a version-1 file (or any
-  // other) is refused by name, not misread.
-  CHECK(visibility_format_version == 2);
-  CHECK(static_cast<unsigned char>(data[8]) == 2);
-  std::string v1 = data;
-  v1[8] = 1;
-  CHECK(rule_of([&] { deserialize_visibility<Filtered, 3>(resealed(v1)); }) == "serialization.version");
-  // A consistent checksum over inconsistent contents: the last node's label.
+  // Version 3 added the `nearest_a` build option and pending leaves; a
+  // version-2 file (or any other) is refused by name, not misread.
+  CHECK(visibility_format_version == 3);
+  CHECK(static_cast<unsigned char>(data[8]) == 3);
+  std::string v2 = data;
+  v2[8] = 2;
+  CHECK(rule_of([&] { deserialize_visibility<Filtered, 3>(resealed(v2)); }) == "serialization.version");
+  // A consistent checksum over inconsistent contents: the last node's label
+  // (before the culling counts, the pending count and the checksum).
   std::string bad_label = data;
-  bad_label[bad_label.size() - 8 - 16 - 1] = 7;
+  bad_label[bad_label.size() - 8 - 4 - 16 - 1] = 7;
   CHECK(rule_of([&] { deserialize_visibility<Filtered, 3>(resealed(bad_label)); }) ==
         "serialization.damaged");
 }

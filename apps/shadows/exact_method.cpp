@@ -120,8 +120,10 @@ ExactMethod make(const scene::Scene& s, const ExactOptions& o) {
   // A lazy tree is made for one view: it is not cached.
   m.from_cache = !visible && load(*vis, s, o.cache, o.threads);
   const auto start = std::chrono::steady_clock::now();
-  if (visible && o.frame) {
-    build_visible(*vis, s, *o.frame, o.threads);
+  // Without a frame, a lazy pair is made when first asked about, and its
+  // queries subtract the blockers its tree has not taken (lazy.hpp).
+  if (visible) {
+    if (o.frame) build_visible(*vis, s, *o.frame, o.threads);
   } else if (!m.from_cache) {
     build_all(*vis, o.threads);
     if (!o.cache.empty()) save(*vis, s, o.cache);
