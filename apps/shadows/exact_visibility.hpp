@@ -51,6 +51,17 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
     }
   }
 
+  double visible_solid_angle(std::size_t light, std::size_t receiver, const scene::Vec3& x,
+                             const scene::Vec3& n) const override {
+    const Slot& slot = build(light * scene_.faces.size() + receiver);
+    if (slot.kind == PairKind::Unoccluded)
+      return scene::projected_solid_angle_of(x, n, scene_.lights[light].vertices);
+    double phi = 0;
+    if (slot.kind == PairKind::Structure)
+      slot.query->visit_near(x.array(), [&](const auto& piece) { phi += scene::projected_solid_angle_of(x, n, piece); });
+    return phi;
+  }
+
   // Makes pair i (light i / faces, receiver i % faces) unless it is made.
   const auto& build(std::size_t i) const {
     Slot& slot = slots_[i];

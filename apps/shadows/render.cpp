@@ -146,12 +146,7 @@ Vec3 sampled_irradiance(const scene::Scene& s, const RayScene& rays, const Surfa
 Vec3 exact_irradiance(const scene::Scene& s, const SurfaceHit& hit, std::size_t light,
                       const scene::LightVisibility& vis) {
   if (!s.lights[light].emits_towards(hit.x)) return {0, 0, 0};
-  thread_local std::vector<scene::Polygon> parts;
-  parts.clear();
-  vis.visible_parts(light, std::size_t(hit.face), hit.x, parts);
-  double phi = 0;
-  for (const auto& p : parts) phi += scene::projected_solid_angle(hit.x, hit.n, p);
-  return phi * s.lights[light].radiance;
+  return vis.visible_solid_angle(light, std::size_t(hit.face), hit.x, hit.n) * s.lights[light].radiance;
 }
 
 Image shade_sampled(const scene::Scene& s, const RayScene& rays, const Frame& f, int spp, const RenderOptions& o) {

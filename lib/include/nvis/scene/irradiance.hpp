@@ -51,6 +51,21 @@ inline double projected_solid_angle(const Vec3& x, const Vec3& n, const Polygon&
   return q.size() < 3 ? 0.0 : projected_solid_angle_unclipped(x, n, q);
 }
 
+// The same for a polygon of library points (std::array<double, 3>), as the
+// exact method's pieces come: clipped only when it reaches below x's
+// horizon, which a light wholly above the receiver's plane never does.
+template <class Points>
+double projected_solid_angle_of(const Vec3& x, const Vec3& n, const Points& p) {
+  thread_local Polygon q;
+  q.clear();
+  bool above = true;
+  for (const auto& v : p) {
+    q.push_back({v[0], v[1], v[2]});
+    above = above && dot(n, q.back() - x) >= 0;
+  }
+  return above ? projected_solid_angle_unclipped(x, n, q) : projected_solid_angle(x, n, q);
+}
+
 // E = L Phi per channel; n must be a unit vector.
 inline Vec3 irradiance(const Vec3& x, const Vec3& n, const Polygon& p, const Vec3& radiance) {
   return projected_solid_angle(x, n, p) * radiance;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "nvis/scene/irradiance.hpp"
 #include "nvis/scene/scene.hpp"
 
 namespace nvis::scene {
@@ -20,6 +21,16 @@ class LightVisibility {
   // nothing of it). Called from many threads at once.
   virtual void visible_parts(std::size_t light, std::size_t receiver, const Vec3& x,
                              std::vector<Polygon>& out) const = 0;
+  // Lambert's Phi of that part for the unit normal n (irradiance.hpp): the
+  // sum over visible_parts, which a method may compute without them.
+  virtual double visible_solid_angle(std::size_t light, std::size_t receiver, const Vec3& x, const Vec3& n) const {
+    thread_local std::vector<Polygon> parts;
+    parts.clear();
+    visible_parts(light, receiver, x, parts);
+    double phi = 0;
+    for (const auto& p : parts) phi += projected_solid_angle(x, n, p);
+    return phi;
+  }
 };
 
 class Unoccluded final : public LightVisibility {

@@ -73,8 +73,9 @@ inline std::array<Interval, 3> chart_crossing(const ChartVertex& v, const Interv
 // vertex to both, whose next edge is the cut in the part the edge leaves.
 // A crossing computed from a dot product whose interval held zero encloses
 // the point only loosely (its weights' intervals hold zero too): `refine`
-// replaces its enclosure by that of its exact value. meet(a, b) names the
-// input point that the lines a and b both pass through the image of, or -1.
+// replaces its enclosure by that of its exact value. meet(w) first gives a
+// new vertex what its two lines tell (region_filter.hpp: the input point it
+// is the image of, and an enclosure from the lines themselves).
 template <class Refine, class Meet>
 void clip(const ChartPolygon& r, const ChartSigns& s, ChartLine cut, ChartPolygon* pos, ChartPolygon* neg,
           Refine refine, Meet meet) {
@@ -91,7 +92,7 @@ void clip(const ChartPolygon& r, const ChartSigns& s, ChartLine cut, ChartPolygo
     }
     if (si * sj >= 0) continue;
     ChartVertex w{detail::chart_crossing(r[i], s.dot[i], si, r[j], s.dot[j]), -1, r[i].next, cut, r[i].next};
-    w.point = meet(r[i].next, cut);
+    meet(w);
     if (s.exact[i] || s.exact[j]) refine(w);
     // Leaving side si along r[i].next, the part of side si turns onto the cut.
     ChartVertex leave = w, enter = w;

@@ -127,7 +127,34 @@ class RegionQuery {
     return out;
   }
 
+  // The pieces of query_near(p), each told to f as a vector of its vertices
+  // on A, without the allocations of a VisibleRegion: a renderer asks once
+  // per pixel. The vector is reused from one piece to the next.
+  template <class F>
+  void visit_near(const Point<n>& p, F&& f) const {
+    if constexpr (!std::is_same_v<Filter, std::monostate>) {
+      thread_local std::vector<ChartPolygon> seen;
+      thread_local std::vector<Point<n>> lifted;
+      if (!is_finite<n>(p)) throw Error("point.finite", "the point has a NaN or infinite coordinate");
+      if (filter_ && filter_->visible_into(p, nullptr, seen)) {
+        for (const ChartPolygon& poly : seen) {
+          lifted.clear();
+          for (const auto& v : poly) lifted.push_back(chart_.lift(midpoint(v)));
+          f(lifted);
+        }
+        return;
+      }
+    }
+    for (const auto& r : query_near(p).regions) f(r);
+  }
+
  private:
+  static std::array<double, n> midpoint(const ChartVertex& v) {
+    std::array<double, n> t;
+    for (std::size_t i = 0; i < n; ++i) t[i] = (v.iv[i].inf() + v.iv[i].sup()) / 2;
+    return t;
+  }
+
   void check_on_b(const Point<n>& p) const {
     if (!is_finite<n>(p)) throw Error("point.finite", "the point has a NaN or infinite coordinate");
     const Face<n>& B = s_.shaft.B;
@@ -263,8 +290,7 @@ class RegionQuery {
       std::vector<Point<n>> lifted;
       std::vector<std::array<double, n>> c;
       for (const auto& v : poly) {
-        std::array<double, n> t;
-        for (std::size_t i = 0; i < n; ++i) t[i] = (v.iv[i].inf() + v.iv[i].sup()) / 2;
+        const std::array<double, n> t = midpoint(v);
         c.push_back(t);
         lifted.push_back(chart_.lift(t));
       }

@@ -110,7 +110,7 @@ class PolygonFilter {
   }
 
   // Does line l's flat pass through input point x?
-  bool through(ChartLine l, std::int32_t x) const {
+  bool passes_through(ChartLine l, std::int32_t x) const {
     if (x < 0 || l.kind != ChartLine::Kind::Plane) return false;
     const auto& pl = plane_points_[l.index];
     return pl[0] == x || pl[1] == x;
@@ -130,21 +130,30 @@ class PolygonFilter {
   // when the query must take RegionQuery's degenerate branch, or meets a
   // pending leaf (bsp.hpp) without `expand`.
   std::optional<std::vector<ChartPolygon>> visible(const Point<3>& p, const Expand* expand = nullptr) const {
+    std::vector<ChartPolygon> seen;
+    if (!visible_into(p, expand, seen)) return std::nullopt;
+    return seen;
+  }
+
+  // The same into `seen` (cleared first, its capacity kept): false where
+  // visible() gives nothing.
+  bool visible_into(const Point<3>& p, const Expand* expand, std::vector<ChartPolygon>& seen) const {
+    seen.clear();
     Query q{*this, p, expand};
     RoundingGuard guard;
     const Sign ap =
         q.sign_of(dot(ha_, q.P), [&] { return Exact::sign_dot<4>(K::exact(s_.shaft.ha), q.exact_p()); });
-    std::vector<ChartPolygon> seen;
     for (std::size_t k = 0; k < roots_.size(); ++k) {
       const Root& root = roots_[k];
       if (ap == Sign::Zero ? root.sigma_a < 0 : to_int(ap) != root.sigma_a) continue;
+      q.root_ = k;
       ChartPolygon r = root.polygon;
       bool empty = false;
       for (std::uint32_t f = 0; f < root.cone.size() && !empty; ++f)
-        if (!q.clip_positive(r, {ChartLine::Kind::ConeFacet, f}, k, empty)) return std::nullopt;
-      if (!empty && !q.descend(root.node, r, k, seen)) return std::nullopt;
+        if (!q.clip_positive(r, {ChartLine::Kind::ConeFacet, f}, k, empty)) return false;
+      if (!empty && !q.descend(root.node, r, k, seen)) return false;
     }
-    return seen;
+    return true;
   }
 
  private:
@@ -163,6 +172,7 @@ class PolygonFilter {
     // Stable references; created on the first exact sign (most queries have none).
     std::unique_ptr<std::deque<std::pair<ChartLine, ExactVector<3>>>> exact_lines;
     const Expand* expand;
+    std::size_t root_ = 0;  // the piece being walked
 
     Query(const PolygonFilter& filter, const Point<3>& p, const Expand* e)
         : f(filter), P{Interval(p[0]), Interval(p[1]), Interval(p[2]), Interval(1)}, expand(e) {}
@@ -226,8 +236,35 @@ class PolygonFilter {
       return w;
     }
 
+    static std::array<Interval, 3> cross_iv(const std::array<Interval, 3>& a, const std::array<Interval, 3>& b) {
+      return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    }
+
+    // The enclosure of any chart line: a root edge is the line through two
+    // corners of the piece's part of A.
+    std::array<Interval, 3> any_line_iv(ChartLine l) const {
+      if (l.kind != ChartLine::Kind::RootEdge) return line_iv(l, root_);
+      const ChartPolygon& corners = f.roots_[root_].polygon;
+      return cross_iv(corners[l.index].iv, corners[(l.index + 1) % corners.size()].iv);
+    }
+
+    // A clip's new vertex: the input point both its lines pass through the
+    // image of, and the enclosure of their meet (the cross product of the
+    // lines' enclosures, each a few roundings from the input), when that
+    // orients it. The crossing of clip() is a combination of the edge's
+    // vertices, whose enclosures widen with every clip before: after a few
+    // dozen its signs were uncertain ten thousand times per image, each an
+    // exact sign; this one does not widen.
     auto meeter() const {
-      return [this](ChartLine a, ChartLine b) { return f.meet(a, b); };
+      return [this](ChartVertex& w) {
+        w.point = f.meet(w.a, w.b);
+        auto x = cross_iv(any_line_iv(w.a), any_line_iv(w.b));
+        const IntervalSign last = interval_sign(x[2]);
+        if (!last.certain || last.sign == Sign::Zero) return;
+        if (last.sign == Sign::Negative)
+          for (auto& c : x) c = -c;
+        w.iv = normalized<3>(x);
+      };
     }
 
     auto refiner(std::size_t root) {
@@ -241,7 +278,7 @@ class PolygonFilter {
         // The image of an input point lies on every line of a flat through
         // that point: an exact zero, common on meshes (edges share
         // vertices), that intervals could only leave to exact arithmetic.
-        if (f.through(l, v.point)) {
+        if (f.passes_through(l, v.point)) {
           s.dot.push_back(Interval(0));
           s.sign.push_back(0);
           s.exact.push_back(false);
