@@ -68,6 +68,11 @@ struct VisibilityStructure {
   std::vector<BspNode> nodes;
   std::vector<LineVec<K, n>> planes;
   std::vector<PlaneSource> sources;
+  // By plane: every flat of the blockers resolved so far that is this
+  // hyperplane (collinear edges of neighbouring faces, sources[i] among
+  // them); the region filter reads the points they pass through. Empty
+  // after reading a file.
+  std::vector<std::vector<PlaneSource>> copies;
   // The cell of every leaf (by node index); absent after loading until
   // rebuild_cells() runs.
   std::vector<std::optional<LineCone<K, n>>> cells;

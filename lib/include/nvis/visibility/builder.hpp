@@ -141,7 +141,8 @@ class BspBuilder {
       const Admitted& a = s_.blockers[p][b];
       for (std::uint32_t j = 0; j < a.blocker.planes.size(); ++j) {
         c.refs.back().push_back(c.distinct.resolve(a.blocker.planes[j], flat_of(a, j)));
-        if (c.distinct.size() > c.stored.size()) c.stored.push_back({-1, b, j});
+        if (c.distinct.size() > c.stored.size()) c.stored.push_back({-1, b, j, {}});
+        add_copy(c.stored[c.refs.back().back().index], {p, a.occluder, a.blocker.ids[j]});
       }
     }
     return c.refs[k];
@@ -363,16 +364,27 @@ class BspBuilder {
       at.index = static_cast<std::int32_t>(s_.planes.size());
       s_.planes.push_back(first.blocker.planes[at.plane]);
       s_.sources.push_back({piece_, first.occluder, first.blocker.ids[at.plane]});
+      s_.copies.push_back(std::move(at.copies));
     }
     return at.index;
   }
 
   // A class of equal planes of one piece: its index in s_.planes (-1 before
-  // its first node) and its first member, plane `plane` of blocker `blocker`.
+  // its first node), its first member, plane `plane` of blocker `blocker`,
+  // and its members' flats until it is stored.
   struct Stored {
     std::int32_t index = -1;
     std::uint32_t blocker = 0, plane = 0;
+    std::vector<PlaneSource> copies;
   };
+
+  // The flats that are one stored plane (bsp.hpp's copies), as their
+  // blockers are resolved: held by the class until it is stored.
+  void add_copy(Stored& at, const PlaneSource& src) {
+    if (at.index < 0) at.copies.push_back(src);
+    else s_.copies[std::size_t(at.index)].push_back(src);
+  }
+
 
   // A piece's classes of planes (resolved()): the deque's elements stay
   // put (select() keeps a pointer to one) while later ones are added.

@@ -75,7 +75,8 @@ inline std::array<Interval, 3> chart_crossing(const ChartVertex& v, const Interv
 // the point only loosely (its weights' intervals hold zero too): `refine`
 // replaces its enclosure by that of its exact value. meet(w) first gives a
 // new vertex what its two lines tell (region_filter.hpp: the input point it
-// is the image of, and an enclosure from the lines themselves).
+// is the image of, and an enclosure from the lines themselves, when it
+// returns true; else the crossing's enclosure is taken).
 template <class Refine, class Meet>
 void clip(const ChartPolygon& r, const ChartSigns& s, ChartLine cut, ChartPolygon* pos, ChartPolygon* neg,
           Refine refine, Meet meet) {
@@ -91,8 +92,8 @@ void clip(const ChartPolygon& r, const ChartSigns& s, ChartLine cut, ChartPolygo
       out->push_back(v);
     }
     if (si * sj >= 0) continue;
-    ChartVertex w{detail::chart_crossing(r[i], s.dot[i], si, r[j], s.dot[j]), -1, r[i].next, cut, r[i].next};
-    meet(w);
+    ChartVertex w{{}, -1, r[i].next, cut, r[i].next};
+    if (!meet(w)) w.iv = detail::chart_crossing(r[i], s.dot[i], si, r[j], s.dot[j]);
     if (s.exact[i] || s.exact[j]) refine(w);
     // Leaving side si along r[i].next, the part of side si turns onto the cut.
     ChartVertex leave = w, enter = w;

@@ -44,6 +44,7 @@ class Collapser {
     s_.cells = std::move(cells_);
     s_.planes = std::move(planes_);
     s_.sources = std::move(sources_);
+    s_.copies = std::move(copies_);
     if (!s_.pending.empty()) s_.pending = std::move(pending_);
     count_nodes(s_);
   }
@@ -108,6 +109,7 @@ class Collapser {
       plane_map_[old] = static_cast<std::int32_t>(planes_.size());
       planes_.push_back(s_.planes[old]);
       sources_.push_back(s_.sources[old]);
+      if (old < s_.copies.size()) copies_.push_back(std::move(s_.copies[old]));
     }
     return plane_map_[old];
   }
@@ -119,6 +121,7 @@ class Collapser {
   std::vector<std::uint32_t> pending_;
   std::vector<LineVec<K, n>> planes_;
   std::vector<PlaneSource> sources_;
+  std::vector<std::vector<PlaneSource>> copies_;
   std::vector<std::int32_t> plane_map_;
 };
 

@@ -15,6 +15,7 @@
 //
 // The output vertices are interval midpoints, which enclose the exact
 // vertices as tightly as the kernel's own non-canonical rounding.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -86,12 +87,21 @@ class PolygonFilter {
   // occluder's boundary flat (for the concurrent lines of Query::signs).
   void add_plane(std::size_t i) {
     planes_.push_back(restriction(K::template first_enclosure<6>(s_.planes[i])));
-    std::array<std::int32_t, 2> ids{-1, -1};
-    const PlaneSource& src = s_.sources[i];
+    plane_points_.emplace_back();
+    add_points(i, s_.sources[i]);
+    if (i < s_.copies.size())
+      for (const PlaneSource& c : s_.copies[i]) add_points(i, c);
+  }
+
+  // The ends of flat `src` (an occluder's edge) among plane i's points.
+  void add_points(std::size_t i, const PlaneSource& src) {
     const auto& boundary = s_.occluders[src.occluder].boundary;
-    if (src.flat < boundary.size() && affine_points<3>(boundary[src.flat].points))
-      for (std::size_t k = 0; k < 2; ++k) ids[k] = point_id(boundary[src.flat].points[k]);
-    plane_points_.push_back(ids);
+    if (src.flat >= boundary.size() || !affine_points<3>(boundary[src.flat].points)) return;
+    auto& ids = plane_points_[i];
+    for (const auto& h : boundary[src.flat].points) {
+      const std::int32_t id = point_id(h);
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+    }
   }
 
   std::int32_t point_id(const HPoint<3>& h) {
@@ -102,10 +112,9 @@ class PolygonFilter {
   // The input point whose image both lines pass through, or -1.
   std::int32_t meet(ChartLine a, ChartLine b) const {
     if (a.kind != ChartLine::Kind::Plane || b.kind != ChartLine::Kind::Plane) return -1;
-    const auto& pa = plane_points_[a.index];
     const auto& pb = plane_points_[b.index];
-    for (const std::int32_t x : pa)
-      if (x >= 0 && (x == pb[0] || x == pb[1])) return x;
+    for (const std::int32_t x : plane_points_[a.index])
+      if (std::find(pb.begin(), pb.end(), x) != pb.end()) return x;
     return -1;
   }
 
@@ -113,7 +122,7 @@ class PolygonFilter {
   bool passes_through(ChartLine l, std::int32_t x) const {
     if (x < 0 || l.kind != ChartLine::Kind::Plane) return false;
     const auto& pl = plane_points_[l.index];
-    return pl[0] == x || pl[1] == x;
+    return std::find(pl.begin(), pl.end(), x) != pl.end();
   }
 
   static bool applies(const std::vector<Root>& roots) {
@@ -203,10 +212,23 @@ class PolygonFilter {
       return u;
     }
 
+    // A walk asks for the same few lines again and again (a vertex's two,
+    // each cut's): they are kept, direct-mapped by index.
     std::array<Interval, 3> line_iv(ChartLine l, std::size_t root) const {
-      return restricted(l.kind == ChartLine::Kind::Plane ? f.planes_[l.index]
-                                                         : f.roots_[root].cone_maps[l.index]);
+      const std::uint64_t key = (std::uint64_t(root) << 34) | (std::uint64_t(l.kind) << 32) | l.index;
+      LineSlot& slot = lines[(l.index * 7 + std::size_t(l.kind)) % lines.size()];
+      if (slot.key != key) {
+        slot.key = key;
+        slot.u = restricted(l.kind == ChartLine::Kind::Plane ? f.planes_[l.index] : f.roots_[root].cone_maps[l.index]);
+      }
+      return slot.u;
     }
+
+    struct LineSlot {
+      std::uint64_t key = ~std::uint64_t{0};
+      std::array<Interval, 3> u;
+    };
+    mutable std::array<LineSlot, 64> lines;
 
     // Exact lines are computed once per query: a vertex's two lines serve
     // every later exact sign at it, and concurrent lines share a vertex.
@@ -260,10 +282,11 @@ class PolygonFilter {
         w.point = f.meet(w.a, w.b);
         auto x = cross_iv(any_line_iv(w.a), any_line_iv(w.b));
         const IntervalSign last = interval_sign(x[2]);
-        if (!last.certain || last.sign == Sign::Zero) return;
+        if (!last.certain || last.sign == Sign::Zero) return false;
         if (last.sign == Sign::Negative)
           for (auto& c : x) c = -c;
         w.iv = normalized<3>(x);
+        return true;
       };
     }
 
@@ -271,9 +294,14 @@ class PolygonFilter {
       return [this, root](ChartVertex& w) { w.iv = nvis::enclosure<3>(vertex_exact(w, root)); };
     }
 
-    std::optional<ChartSigns> signs(ChartLine l, const ChartPolygon& r, std::size_t root) {
+    // The signs of line l at r's vertices into `s` (reused: a walk asks
+    // at every node); false when l vanishes on r.
+    bool signs(ChartLine l, const ChartPolygon& r, std::size_t root, ChartSigns& s) {
       const auto u = line_iv(l, root);
-      ChartSigns s;
+      s.dot.clear();
+      s.sign.clear();
+      s.exact.clear();
+      s.positive = s.negative = false;
       for (const ChartVertex& v : r) {
         // The image of an input point lies on every line of a flat through
         // that point: an exact zero, common on meshes (edges share
@@ -284,7 +312,7 @@ class PolygonFilter {
           s.exact.push_back(false);
           continue;
         }
-        const Interval d = dot(u, v.iv);
+        const Interval d = vertex_dot(u, v.iv);
         s.exact.push_back(!interval_sign(d).certain);
         const Sign t = sign_of(d, [&] {
           const ExactVector<3> w = vertex_exact(v, root);
@@ -295,20 +323,28 @@ class PolygonFilter {
         s.dot.push_back(d);
         s.sign.push_back(to_int(t));
       }
-      if (!s.positive && !s.negative) return std::nullopt;
-      return s;
+      return s.positive || s.negative;
     }
+
+    // u . v; a vertex given exactly by doubles (a corner of A) costs two
+    // products per coordinate instead of an interval product's four.
+    static Interval vertex_dot(const std::array<Interval, 3>& u, const std::array<Interval, 3>& v) {
+      if (v[0].is_point() && v[1].is_point() && v[2].is_point())
+        return times(u[0], v[0].inf()) + times(u[1], v[1].inf()) + times(u[2], v[2].inf());
+      return dot(u, v);
+    }
+
+    ChartSigns scratch;  // signs() of the node being walked
 
     // r := its part on the positive side of the facet; `empty` when that
     // has no interior (split() gives no positive part). False: the facet
     // vanishes on r.
     bool clip_positive(ChartPolygon& r, ChartLine l, std::size_t root, bool& empty) {
-      const auto s = signs(l, r, root);
-      if (!s) return false;
-      if (!s->positive) return empty = true;
-      if (!s->negative) return true;
+      if (!signs(l, r, root, scratch)) return false;
+      if (!scratch.positive) return empty = true;
+      if (!scratch.negative) return true;
       ChartPolygon out;
-      clip(r, *s, l, &out, nullptr, refiner(root), meeter());
+      clip(r, scratch, l, &out, nullptr, refiner(root), meeter());
       r = std::move(out);
       return true;
     }
@@ -328,12 +364,11 @@ class PolygonFilter {
         return descend(id, r, root, seen);
       }
       const ChartLine l{ChartLine::Kind::Plane, std::uint32_t(node.plane)};
-      const auto s = signs(l, r, root);
-      if (!s) return false;
-      if (!s->negative) return descend(node.pos, r, root, seen);
-      if (!s->positive) return descend(node.neg, r, root, seen);
+      if (!signs(l, r, root, scratch)) return false;
+      if (!scratch.negative) return descend(node.pos, r, root, seen);
+      if (!scratch.positive) return descend(node.neg, r, root, seen);
       ChartPolygon pos, neg;
-      clip(r, *s, l, &pos, &neg, refiner(root), meeter());
+      clip(r, scratch, l, &pos, &neg, refiner(root), meeter());
       return descend(node.pos, pos, root, seen) && descend(node.neg, neg, root, seen);
     }
   };
@@ -396,7 +431,8 @@ class PolygonFilter {
 
   const VisibilityStructure<K, 3>& s_;
   std::vector<Restriction> planes_;
-  std::vector<std::array<std::int32_t, 2>> plane_points_;  // by plane: its flat's input points, or -1
+  // By plane: the input points its flats pass through (their ends).
+  std::vector<boost::container::small_vector<std::int32_t, 4>> plane_points_;
   std::map<Point<3>, std::int32_t> point_ids_;
   Iv4 ha_;
   std::size_t drop_ = 0;
