@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libembree-dev libtbb-dev libpng-dev libstb-dev libtinyobjloader-dev
   libppl-dev libcdd-dev
+  assimp-testmodels libcgal-demo
   libeigen3-dev
   clang-14 libclang-rt-14-dev
   gnuplot-nox jq

@@ -27,6 +27,25 @@ add_custom_command(OUTPUT ${NVIS_DEFAULT_MESH}
                    COMMENT "Generating the default scene's mesh")
 add_custom_target(nvis_scenes ALL DEPENDS ${NVIS_DEFAULT_MESH})
 
+# The real-mesh scenes' files come from Debian packages (scripts/meshes.sh),
+# checked against scenes/meshes.sha256. The scanned mesh of the demo and
+# its ground are made with the build; the larger meshes on demand
+# (target nvis_real_meshes, which the shadows table builds).
+add_executable(nvis_make_meshes make_meshes.cpp)
+target_link_libraries(nvis_make_meshes PRIVATE CGAL::CGAL)
+nvis_warnings(nvis_make_meshes)
+set(NVIS_SCENES ${PROJECT_SOURCE_DIR}/scenes)
+set(NVIS_MESH_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/meshes.sh)
+add_custom_command(OUTPUT ${NVIS_SCENES}/wuson/wuson.off ${NVIS_SCENES}/ground/tiles16.obj
+                   COMMAND ${NVIS_MESH_SCRIPT} $<TARGET_FILE:nvis_make_meshes> ${NVIS_SCENES} wuson ground
+                   DEPENDS nvis_make_meshes ${NVIS_MESH_SCRIPT} ${NVIS_SCENES}/meshes.sha256
+                   COMMENT "Fetching the scanned mesh of the demo from assimp-testmodels")
+add_custom_target(nvis_demo_meshes ALL DEPENDS ${NVIS_SCENES}/wuson/wuson.off ${NVIS_SCENES}/ground/tiles16.obj)
+add_custom_target(nvis_real_meshes
+                  COMMAND ${NVIS_MESH_SCRIPT} $<TARGET_FILE:nvis_make_meshes> ${NVIS_SCENES} wuson ground lion bunny
+                  DEPENDS nvis_make_meshes ${NVIS_MESH_SCRIPT}
+                  COMMENT "Fetching the real meshes from assimp-testmodels and libcgal-demo")
+
 add_executable(nvis_shadows_standalone EXCLUDE_FROM_ALL standalone.cpp command.cpp)
 set_target_properties(nvis_shadows_standalone PROPERTIES OUTPUT_NAME nvis-shadows RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_link_libraries(nvis_shadows_standalone PRIVATE nvis_shadows CLI11::CLI11)

@@ -23,10 +23,11 @@
 namespace nvis {
 
 // A line of the chart: a node's hyperplane restricted to the lines through
-// p, a facet of the root's cone restricted the same way, or the edge of the
-// root polygon from corner `index` to the next corner.
+// p, a facet of the root's cone restricted the same way, the edge of the
+// root polygon from corner `index` to the next corner, or a plane of a
+// blocker that a pending leaf has still to take (region_filter.hpp).
 struct ChartLine {
-  enum class Kind : std::uint8_t { Plane, ConeFacet, RootEdge };
+  enum class Kind : std::uint8_t { Plane, ConeFacet, RootEdge, Blocker };
   Kind kind = Kind::Plane;
   std::uint32_t index = 0;
 };

@@ -24,9 +24,13 @@
 // positive somewhere on [0, 1] iff q_ii > 0, q_jj > 0, or b_ij > 0 and
 // b_ij^2 > q_ii q_jj (likewise negative). For n > 3 the lines are the
 // common zeros of several forms and no such argument is used.
+#include <array>
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "nvis/kernels/filtered.hpp"
 
 #include "nvis/algebra/products.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
@@ -57,14 +61,32 @@ bool one_signed_component(const std::vector<LineVec<K, n>>& v, std::size_t c) {
   // Reused across calls: this runs for every leaf the builder makes.
   thread_local std::vector<std::pair<std::size_t, std::size_t>> unsure;
   unsure.clear();
-  for (std::size_t i = 0; i < v.size(); ++i)
-    for (std::size_t j = i; j < v.size(); ++j) {
-      if (const auto s = K::cheap_sign_apply(polar, v[i], v[j])) {
-        if (see(*s)) return false;
-      } else {
-        unsure.emplace_back(i, j);
+  if constexpr (std::is_same_v<K, Filtered>) {
+    // Every pair's interval under one rounding-mode switch, which costs as
+    // much as a pair's product (a cell of 40 vertices has 820 pairs).
+    thread_local std::vector<std::array<Interval, line_space_dim<n>>> iv;
+    iv.clear();
+    for (const auto& x : v) iv.push_back(x.best());
+    RoundingGuard guard;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      for (std::size_t j = i; j < v.size(); ++j) {
+        const IntervalSign s = interval_sign(polar(As<Interval>{}, iv[i], iv[j]));
+        if (!s.certain) {
+          unsure.emplace_back(i, j);
+        } else if (see(s.sign)) {
+          return false;
+        }
       }
-    }
+  } else {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      for (std::size_t j = i; j < v.size(); ++j) {
+        if (const auto s = K::cheap_sign_apply(polar, v[i], v[j])) {
+          if (see(*s)) return false;
+        } else {
+          unsure.emplace_back(i, j);
+        }
+      }
+  }
   // In a scrambled order: the pairs of one vertex are often exact zeros
   // (lines that meet), each an exact product, so a cell holding real lines
   // showed both signs only after thousands of them in vertex order.

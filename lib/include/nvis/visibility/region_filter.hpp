@@ -11,7 +11,8 @@
 // cost allocations, and a renderer asks once per pixel (seed paper, Sect.
 // 5.2.1; measured in docs/shadows.md). It declines only where a node's
 // hyperplane holds every line of the region (p on an occluder's
-// hyperplane), which RegionQuery decides from moved points.
+// hyperplane), which RegionQuery decides from moved points. At a pending
+// leaf (lazy.hpp) it grows the tree, or takes the leaf's blockers itself.
 //
 // The output vertices are interval midpoints, which enclose the exact
 // vertices as tightly as the kernel's own non-canonical rounding.
@@ -67,6 +68,7 @@ class PolygonFilter {
     RoundingGuard guard;
     planes_.reserve(s.planes.size());
     for (std::size_t i = 0; i < s.planes.size(); ++i) add_plane(i);
+    add_blockers();
     for (auto& r : roots_) {
       for (const auto& h : r.cone) r.cone_maps.push_back(restriction(K::template first_enclosure<6>(h)));
       for (std::uint32_t i = 0; i < r.corners.size(); ++i)
@@ -83,21 +85,47 @@ class PolygonFilter {
     for (std::size_t i = planes_.size(); i < s_.planes.size(); ++i) add_plane(i);
   }
 
+  // The planes of the blockers that pending leaves have still to take, by
+  // one index (a ChartLine of kind Blocker), with their flats' points.
+  void add_blockers() {
+    for (std::size_t p = 0; p < s_.blockers.size(); ++p) {
+      blocker_base_.emplace_back();
+      for (const auto& a : s_.blockers[p]) {
+        blocker_base_.back().push_back(std::uint32_t(blocker_planes_.size()));
+        for (std::size_t j = 0; j < a.blocker.planes.size(); ++j) {
+          blocker_planes_.push_back(&a.blocker.planes[j]);
+          blocker_points_.emplace_back();
+          add_points(blocker_points_.back(), {std::uint32_t(p), a.occluder, a.blocker.ids[j]});
+        }
+      }
+    }
+  }
+
+  ChartLine blocker_line(std::size_t piece, std::size_t k, std::size_t j) const {
+    return {ChartLine::Kind::Blocker, std::uint32_t(blocker_base_[piece][k] + j)};
+  }
+
+  // The input points line l's flats pass through, or none.
+  const boost::container::small_vector<std::int32_t, 4>* points_of(ChartLine l) const {
+    if (l.kind == ChartLine::Kind::Plane) return &plane_points_[l.index];
+    if (l.kind == ChartLine::Kind::Blocker) return &blocker_points_[l.index];
+    return nullptr;
+  }
+
   // Plane i's restriction, and the input points of its flat when it is an
   // occluder's boundary flat (for the concurrent lines of Query::signs).
   void add_plane(std::size_t i) {
     planes_.push_back(restriction(K::template first_enclosure<6>(s_.planes[i])));
     plane_points_.emplace_back();
-    add_points(i, s_.sources[i]);
+    add_points(plane_points_.back(), s_.sources[i]);
     if (i < s_.copies.size())
-      for (const PlaneSource& c : s_.copies[i]) add_points(i, c);
+      for (const PlaneSource& c : s_.copies[i]) add_points(plane_points_.back(), c);
   }
 
-  // The ends of flat `src` (an occluder's edge) among plane i's points.
-  void add_points(std::size_t i, const PlaneSource& src) {
+  // The ends of flat `src` (an occluder's edge) among a line's points.
+  void add_points(boost::container::small_vector<std::int32_t, 4>& ids, const PlaneSource& src) {
     const auto& boundary = s_.occluders[src.occluder].boundary;
     if (src.flat >= boundary.size() || !affine_points<3>(boundary[src.flat].points)) return;
-    auto& ids = plane_points_[i];
     for (const auto& h : boundary[src.flat].points) {
       const std::int32_t id = point_id(h);
       if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
@@ -111,18 +139,17 @@ class PolygonFilter {
 
   // The input point whose image both lines pass through, or -1.
   std::int32_t meet(ChartLine a, ChartLine b) const {
-    if (a.kind != ChartLine::Kind::Plane || b.kind != ChartLine::Kind::Plane) return -1;
-    const auto& pb = plane_points_[b.index];
-    for (const std::int32_t x : plane_points_[a.index])
-      if (std::find(pb.begin(), pb.end(), x) != pb.end()) return x;
+    const auto *pa = points_of(a), *pb = points_of(b);
+    if (!pa || !pb) return -1;
+    for (const std::int32_t x : *pa)
+      if (std::find(pb->begin(), pb->end(), x) != pb->end()) return x;
     return -1;
   }
 
   // Does line l's flat pass through input point x?
   bool passes_through(ChartLine l, std::int32_t x) const {
-    if (x < 0 || l.kind != ChartLine::Kind::Plane) return false;
-    const auto& pl = plane_points_[l.index];
-    return std::find(pl.begin(), pl.end(), x) != pl.end();
+    const auto* pl = points_of(l);
+    return x >= 0 && pl && std::find(pl->begin(), pl->end(), x) != pl->end();
   }
 
   static bool applies(const std::vector<Root>& roots) {
@@ -179,7 +206,12 @@ class PolygonFilter {
     Iv4 P;
     std::optional<ExactVector<4>> P_exact;
     // Stable references; created on the first exact sign (most queries have none).
-    std::unique_ptr<std::deque<std::pair<ChartLine, ExactVector<3>>>> exact_lines;
+    struct ExactLine {
+      ChartLine line;
+      std::size_t piece;  // SIZE_MAX for a line of every piece
+      ExactVector<3> value;
+    };
+    std::unique_ptr<std::deque<ExactLine>> exact_lines;
     const Expand* expand;
     std::size_t root_ = 0;  // the piece being walked
 
@@ -219,7 +251,10 @@ class PolygonFilter {
       LineSlot& slot = lines[(l.index * 7 + std::size_t(l.kind)) % lines.size()];
       if (slot.key != key) {
         slot.key = key;
-        slot.u = restricted(l.kind == ChartLine::Kind::Plane ? f.planes_[l.index] : f.roots_[root].cone_maps[l.index]);
+        if (l.kind == ChartLine::Kind::Blocker)
+          slot.u = restricted(f.restriction(K::template first_enclosure<6>(*f.blocker_planes_[l.index])));
+        else
+          slot.u = restricted(l.kind == ChartLine::Kind::Plane ? f.planes_[l.index] : f.roots_[root].cone_maps[l.index]);
       }
       return slot.u;
     }
@@ -232,19 +267,24 @@ class PolygonFilter {
 
     // Exact lines are computed once per query: a vertex's two lines serve
     // every later exact sign at it, and concurrent lines share a vertex.
+    // A root edge or cone facet is one piece's: its index means another
+    // line in the next piece, so the piece is part of the key.
     const ExactVector<3>& line_exact(ChartLine l, std::size_t root) {
-      if (!exact_lines) exact_lines = std::make_unique<std::deque<std::pair<ChartLine, ExactVector<3>>>>();
-      for (const auto& [line, value] : *exact_lines)
-        if (line.kind == l.kind && line.index == l.index) return value;
+      if (!exact_lines) exact_lines = std::make_unique<std::deque<ExactLine>>();
+      const bool own = l.kind == ChartLine::Kind::RootEdge || l.kind == ChartLine::Kind::ConeFacet;
+      const std::size_t piece = own ? root : SIZE_MAX;
+      for (const ExactLine& e : *exact_lines)
+        if (e.line.kind == l.kind && e.line.index == l.index && e.piece == piece) return e.value;
       const auto& c = f.roots_[root].corners;
       if (l.kind == ChartLine::Kind::RootEdge) {
-        exact_lines->emplace_back(l, cross(c[l.index], c[(l.index + 1) % c.size()]));
+        exact_lines->push_back({l, piece, cross(c[l.index], c[(l.index + 1) % c.size()])});
       } else {
-        const auto& h =
-            l.kind == ChartLine::Kind::Plane ? f.s_.planes[l.index] : f.roots_[root].cone[l.index];
-        exact_lines->emplace_back(l, f.chart(through(K::exact(h), exact_p()), K::exact(f.s_.shaft.ha)));
+        const auto& h = l.kind == ChartLine::Kind::Plane     ? f.s_.planes[l.index]
+                        : l.kind == ChartLine::Kind::Blocker ? *f.blocker_planes_[l.index]
+                                                             : f.roots_[root].cone[l.index];
+        exact_lines->push_back({l, piece, f.chart(through(K::exact(h), exact_p()), K::exact(f.s_.shaft.ha))});
       }
-      return exact_lines->back().second;
+      return exact_lines->back().value;
     }
 
     // The exact point of v, a positive multiple (its last chart coordinate,
@@ -349,6 +389,40 @@ class PolygonFilter {
       return true;
     }
 
+    // The part of r (a pending leaf's region) that the piece's blockers from
+    // k on leave visible: each blocker's two classes cut off as the builder
+    // would cut them from the leaf's cell (RegionQuery::through_blockers), a
+    // region that nothing of is left ending its walk. A receiver that few
+    // pixels see is answered this way, without a tree.
+    bool through_blockers(std::size_t k, const ChartPolygon& r, std::size_t root, std::vector<ChartPolygon>& seen) {
+      if (k == f.s_.blockers[root].size()) {
+        seen.push_back(r);
+        return true;
+      }
+      const ChartLine l = f.blocker_line(root, k, 0);
+      if (!signs(l, r, root, scratch)) return false;
+      if (!scratch.negative) return chain(k, 1, 1, r, root, seen);
+      if (!scratch.positive) return chain(k, 1, -1, r, root, seen);
+      ChartPolygon pos, neg;
+      clip(r, scratch, l, &pos, &neg, refiner(root), meeter());
+      return chain(k, 1, 1, pos, root, seen) && chain(k, 1, -1, neg, root, seen);
+    }
+
+    // The part of r on side `sign` of blocker k's planes before j: its parts
+    // off that side of a later plane are visible to blocker k.
+    bool chain(std::size_t k, std::size_t j, int sign, const ChartPolygon& r, std::size_t root,
+               std::vector<ChartPolygon>& seen) {
+      if (j == f.s_.blockers[root][k].blocker.planes.size()) return true;  // blocked
+      const ChartLine l = f.blocker_line(root, k, j);
+      if (!signs(l, r, root, scratch)) return false;
+      if (sign > 0 ? !scratch.negative : !scratch.positive) return chain(k, j + 1, sign, r, root, seen);
+      if (sign > 0 ? !scratch.positive : !scratch.negative) return through_blockers(k + 1, r, root, seen);
+      ChartPolygon pos, neg;
+      clip(r, scratch, l, &pos, &neg, refiner(root), meeter());
+      return through_blockers(k + 1, sign > 0 ? neg : pos, root, seen) &&
+             chain(k, j + 1, sign, sign > 0 ? pos : neg, root, seen);
+    }
+
     bool descend(std::uint32_t id, const ChartPolygon& r, std::size_t root, std::vector<ChartPolygon>& seen) {
       const BspNode node = f.s_.nodes[id];  // a copy: expanding grows the nodes
       if (node.leaf()) {
@@ -356,7 +430,7 @@ class PolygonFilter {
           if (node.label == Label::Visible) seen.push_back(r);
           return true;
         }
-        if (!expand) return false;  // RegionQuery's walk takes the pending blockers
+        if (!expand) return through_blockers(f.s_.pending[id], r, root, seen);
         {
           const NearestGuard nearest;  // the builder's plain double code
           (*expand)(id);
@@ -433,6 +507,10 @@ class PolygonFilter {
   std::vector<Restriction> planes_;
   // By plane: the input points its flats pass through (their ends).
   std::vector<boost::container::small_vector<std::int32_t, 4>> plane_points_;
+  // The pending leaves' blockers' planes (add_blockers), by Blocker index.
+  std::vector<std::vector<std::uint32_t>> blocker_base_;
+  std::vector<const LineVec<K, 3>*> blocker_planes_;
+  std::vector<boost::container::small_vector<std::int32_t, 4>> blocker_points_;
   std::map<Point<3>, std::int32_t> point_ids_;
   Iv4 ha_;
   std::size_t drop_ = 0;
