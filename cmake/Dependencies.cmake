@@ -6,8 +6,22 @@ find_package(Boost 1.74 REQUIRED)
 # to contract a*b+c into an fma that the error analysis did not count.
 set(NVIS_FP_FLAGS -frounding-math -ffp-contract=off)
 
+# GCC 12 warns (-Wstringop-overread) wherever a boost small_vector with its
+# elements inline is moved: it follows the branch for heap storage, where the
+# copy would read past the inline buffer, though that branch never takes an
+# inline vector. The warning was the only one of the build (17 of them, from
+# the region filter's polygons and the lattice's index sets), and is off for
+# GCC 12 alone. NVIS_WERROR makes every other warning an error (CI).
+option(NVIS_WERROR "Compile nvis's own targets with -Werror" OFF)
 function(nvis_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-stringop-overread)
+  endif()
+  if(NVIS_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
 endfunction()
 
 # The sanitizer tree of make test. UBSan's checks on every access at -O0

@@ -144,3 +144,39 @@ TEST_CASE("exact: precompute all equals lazy; the cache round-trips, a damaged o
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("exact: trees grown from a frame's points give the whole trees' irradiance at its pixels") {
+  Scene s = tiny(0.4);
+  s.camera.eye = {3, 3, 3};
+  s.camera.target = {0, 0, 0};
+  s.camera.width = 32;
+  s.camera.height = 24;
+  const RayScene rays(s);
+  nvis::shadows::RenderOptions ro;
+  ro.threads = 1;
+  ro.progress = false;
+  const auto frame = nvis::shadows::trace_primary(s, rays, ro);
+  ExactOptions o;
+  o.precompute = "visible";
+  o.threads = 2;
+  o.frame = &frame;
+  const auto grown = nvis::shadows::make_exact_method(s, o);
+  const auto all = method(s, "all");
+  std::size_t checked = 0;
+  const double whole = projected_solid_angle({0, 0, 0}, {0, 1, 0}, s.lights[0].vertices);
+  for (std::size_t i = 0; i < frame.hits.size(); ++i) {
+    const SurfaceHit& h = frame.hits[i];
+    if (h.face < 0 || frame.light[i] >= 0 || !s.lights[0].emits_towards(h.x)) continue;
+    ++checked;
+    INFO("pixel " << i);
+    const double phi = grown.visibility->visible_solid_angle(0, std::size_t(h.face), h.x, h.n);
+    std::vector<Polygon> parts;
+    grown.visibility->visible_parts(0, std::size_t(h.face), h.x, parts);
+    double sum = 0;
+    for (const auto& p : parts) sum += projected_solid_angle(h.x, h.n, p);
+    CHECK(std::abs(phi - sum) <= 1e-12 * whole);
+    CHECK(std::abs(phi - all.visibility->visible_solid_angle(0, std::size_t(h.face), h.x, h.n)) <= 1e-12 * whole);
+  }
+  CHECK(checked > 300);
+  CHECK(grown.counter->counts().inner_nodes <= all.counter->counts().inner_nodes);
+}

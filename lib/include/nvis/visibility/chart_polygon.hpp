@@ -8,12 +8,7 @@
 // 3x3 determinant of exact lines, without a chain of constructions.
 // Such signs are common, not rare: the lines of two edges of a mesh that
 // share a vertex v meet exactly where the line from p through v meets A.
-// GCC 12 warns (-Wstringop-overread) that copying a small_vector may read
-// past its inline buffer, on the branch where the elements are on the heap.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-overread"
 #include <boost/container/small_vector.hpp>
-#pragma GCC diagnostic pop
 
 #include <array>
 #include <cstdint>

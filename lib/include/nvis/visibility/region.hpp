@@ -269,15 +269,14 @@ class RegionQuery {
   }
 
   auto filter_roots() const {
-    std::vector<typename Filter::Root> out;
+    std::vector<typename Filter::Root> out(roots_.size());
     for (std::size_t k = 0; k < roots_.size(); ++k) {
       const auto& piece = s_.shaft.pieces[k];
-      typename Filter::Root root;
+      typename Filter::Root& root = out[k];
       root.node = s_.roots[k];
       root.sigma_a = piece.sigma_a;
       for (std::size_t i : vertex_order(roots_[k])) root.corners.push_back(K::exact(roots_[k].vertex(i)));
       if (s_.shaft.cones_in_pair[piece.pair] > 1) root.cone = piece.cone.facets();
-      out.push_back(std::move(root));
     }
     return out;
   }
