@@ -37,7 +37,11 @@ test-asan: asan
 
 test: test-release test-asan
 
-demo: build
+# The demo builds only what it runs: the CLI and the scenes' meshes.
+demo: deps
+	@mkdir -p build
+	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DNVIS_BUILD_BENCH=$(BENCH) > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
+	@cmake --build $(RELEASE) -j$(JOBS) --target nvis_cli nvis_scenes nvis_demo_meshes
 	@scripts/demo.sh $(RELEASE)
 
 bench: deps

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The demo `make demo` runs: the project's main job, exact soft shadows
-# against stratified shadow-ray sampling (issue 6, the seed paper's
-# Sect. 5.2), on the bundled default scene; then a short tour of
+# against stratified shadow-ray sampling (the seed paper's Sect. 5.2), on
+# the bundled default scene (a roof lattice) and on a scanned mesh (the
+# wuson scene, from Debian's assimp-testmodels); then a short tour of
 # `nvis query` on examples/queries.jsonl. Usage: scripts/demo.sh BUILD_DIR
-#   NVIS_DEMO_SCENE  scene file (default scenes/default.json)
-#   NVIS_DEMO_SPP    samples per pixel of the sampled image (default 256)
-# The 4096-spp reference and the visibility precomputation are cached in
-# out/demo/, so a second run only renders.
+#   NVIS_DEMO_SCENES  scene names under scenes/ (default "default wuson")
+#   NVIS_DEMO_SPP     samples per pixel of the sampled image (default 256)
+# The 4096-spp references are cached in out/demo/<scene>/, so a second run
+# only precomputes and renders.
 set -euo pipefail
 
 if [ $# -ne 1 ]; then
@@ -20,35 +21,40 @@ if [ ! -x "$nvis" ]; then
   echo "demo: $nvis not found; build first (make build)" >&2
   exit 1
 fi
-scene="${NVIS_DEMO_SCENE:-$root/scenes/default.json}"
+scenes="${NVIS_DEMO_SCENES:-default wuson}"
 spp="${NVIS_DEMO_SPP:-256}"
 
-out="$root/out/demo"
-mkdir -p "$out"
-echo "demo: exact soft shadows of $scene against ${spp}-spp sampling (first run: precomputation and a 4096-spp reference)"
-"$nvis" shadows "$scene" --out "$out" --method both --spp "$spp" --reference 4096
-
-table="$out/table.md"
-jq -r --arg s "$(basename "$scene" .json)" --arg spp "$spp" '
-  (.images[] | select(.name == "exact")) as $e
-  | (.images[] | select(.name == "sampled_\($spp)spp")) as $m
-  | "| scene | polygons | BSP inner nodes | precomputation [s] | exact render [s] | \($spp) spp [s] | RMSE exact | RMSE \($spp) spp | peak memory [MiB] |",
-    "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
-    "| \($s) | \(.polygons) | \(.exact.bsp_inner_nodes) | \(.exact.precompute_seconds * 100 | round / 100)"
-    + (if .exact.from_cache then " (cached)" else "" end)
-    + " | \($e.seconds * 100 | round / 100) | \($m.seconds * 100 | round / 100)"
+table="$root/out/demo/table.md"
+mkdir -p "$root/out/demo"
+{
+  echo "| scene | polygons | BSP inner nodes | per polygon | precomputation [s] | exact render CPU [s] | ${spp} spp CPU [s] | exact / ${spp} spp | RMSE exact | RMSE ${spp} spp | peak memory [MiB] |"
+  echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+} > "$table"
+for name in $scenes; do
+  out="$root/out/demo/$name"
+  mkdir -p "$out"
+  echo "demo: exact soft shadows of scenes/$name.json against ${spp}-spp sampling (first run: a 4096-spp reference too)"
+  "$nvis" shadows "$root/scenes/$name.json" --out "$out" --method both --spp "$spp" --reference 4096
+  jq -r --arg s "$name" --arg spp "$spp" '
+    (.images[] | select(.name == "exact")) as $e
+    | (.images[] | select(.name == "sampled_\($spp)spp")) as $m
+    | def r2: . * 100 | round / 100;
+    "| \($s) | \(.polygons) | \(.exact.bsp_inner_nodes) | \(.exact.bsp_inner_nodes / .polygons | r2)"
+    + " | \(.exact.precompute_seconds | r2) | \($e.cpu_seconds | r2) | \($m.cpu_seconds | r2) | \($e.cpu_seconds / $m.cpu_seconds | r2)"
     + " | \($e.rmse * 1e6 | round / 1e6) | \($m.rmse * 1e6 | round / 1e6) | \(.peak_rss_mib | round) |"' \
-  "$out/results.json" > "$table"
+    "$out/results.json" >> "$table"
+done
 cat "$table"
 show() { printf 'demo: %-18s %s\n' "$1" "$2"; }
-show "exact image" "$out/exact.png"
-show "${spp}-spp image" "$out/sampled_${spp}spp.png"
-show "difference images" "$out/diff_exact.png, $out/diff_sampled_${spp}spp.png (against the reference)"
-show "reference image" "$out/reference_4096spp.png"
-show "table" "$table (all figures: $out/results.json)"
+for name in $scenes; do
+  out="$root/out/demo/$name"
+  show "$name" "$out/exact.png, $out/sampled_${spp}spp.png, differences against the reference: $out/diff_exact.png, $out/diff_sampled_${spp}spp.png"
+done
+show "table" "$table (all figures: out/demo/<scene>/results.json)"
 
 input="$root/examples/queries.jsonl"
-"$nvis" query < "$input" > "$out/answers.jsonl"
+answers="$root/out/demo/answers.jsonl"
+"$nvis" query < "$input" > "$answers"
 queries=$(wc -l < "$input")
-errors=$(grep -c '"error"' "$out/answers.jsonl" || true)
-echo "demo: nvis query answered $queries queries of examples/queries.jsonl ($errors of them deliberate errors): $out/answers.jsonl"
+errors=$(grep -c '"error"' "$answers" || true)
+echo "demo: nvis query answered $queries queries of examples/queries.jsonl ($errors of them deliberate errors): $answers"

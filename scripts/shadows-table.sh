@@ -7,15 +7,15 @@
 # while the scene is unchanged; delete the folder to measure from scratch).
 #   NVIS_BIN     the nvis or nvis-shadows binary (default build/release/bin/nvis);
 #                both take the subcommand "shadows"
-#   NVIS_SCENES  scene names under scenes/ (default "cornell default")
-#   NVIS_PRECOMPUTE  all or visible (default all)
+#   NVIS_SCENES  scene names under scenes/ (default "cornell default wuson")
+#   NVIS_PRECOMPUTE  visible or all (default visible)
 # Times are wall clock (CPU seconds in parentheses) on a possibly shared
 # machine; the precomputation's CPU is its build thread-seconds.
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin=${NVIS_BIN:-$root/build/release/bin/nvis}
-scenes=${NVIS_SCENES:-"cornell default"}
-precompute=${NVIS_PRECOMPUTE:-all}
+scenes=${NVIS_SCENES:-"cornell default wuson"}
+precompute=${NVIS_PRECOMPUTE:-visible}
 
 echo "| scene | polygons | BSPs | BSP inner nodes | precomputation [s] | exact render [s] | 256 spp [s] | RMSE exact | PSNR exact [dB] | RMSE 256 spp | PSNR 256 spp [dB] | peak memory [MiB] |"
 echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"

@@ -8,9 +8,8 @@
 // between, whose edges share vertices and lines as a scanned mesh's do.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -55,7 +54,9 @@ Scene height_field(gen::Rng& rng, bool standing) {
   return s;
 }
 
-Point<3> on_receiver(gen::Rng& rng) { return {gen::uniform(rng, 0, 1), gen::uniform(rng, 0, 1), 0}; }
+Point<3> on_receiver(gen::Rng& rng) {
+  return {gen::uniform(rng, 0, 1), gen::uniform(rng, 0, 1), 0};
+}
 
 // The area of the light in the queries' chart: what a point sees of it
 // with nothing in between.
@@ -151,7 +152,9 @@ namespace {
 
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-Epick::Point_3 cgal(const Point<3>& p) { return {p[0], p[1], p[2]}; }
+Epick::Point_3 cgal(const Point<3>& p) {
+  return {p[0], p[1], p[2]};
+}
 
 // Does the segment from y to p meet an occluder (CGAL's exact predicates)?
 bool blocked(const Scene& s, const Point<3>& y, const Point<3>& p) {
@@ -226,7 +229,8 @@ TEST_CASE("regression: the filter's exact lines of one piece are not another pie
   // second piece's walk refined a vertex with the first piece's root edge 0,
   // which has the same index: the filter gave 0.995 where 0.296 is visible.
   const Points a{{-0.9, 5, -0.4}, {-0.1, 5, -0.4}, {-0.1, 5, 0.4}, {-0.9, 5, 0.4}};
-  const Points b{{0.284402, 0.112761, 0.576404}, {0.286405, 0.079691, 0.610778}, {0.277154, 0.111693, 0.615199}};
+  const Points b{
+      {0.284402, 0.112761, 0.576404}, {0.286405, 0.079691, 0.610778}, {0.277154, 0.111693, 0.615199}};
   const std::vector<Points> occ{
       {{-0.108528, 1.304915, 0.360089}, {0, 1.3697, 0.123007}, {0, 1.337871, 0.376398}},
       {{0, 1.3697, 0.123007}, {0.108528, 1.304915, 0.360089}, {0, 1.337871, 0.376398}},

@@ -4,9 +4,9 @@
 // ones nothing, a light partly below a receiver's plane and a receiver off
 // the coordinate planes (hit points only rounded onto it) work, lazy and
 // full precomputation agree, and the cache round-trips and rejects damage.
-#include <catch2/catch.hpp>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -52,7 +52,8 @@ SurfaceHit on_face(const Scene& s, int f, double u, double v, const Vec3& toward
   return {f, x, n};
 }
 
-nvis::shadows::ExactMethod method(const Scene& s, const std::string& precompute, const std::string& cache = "") {
+nvis::shadows::ExactMethod method(const Scene& s, const std::string& precompute,
+                                  const std::string& cache = "") {
   ExactOptions o;
   o.precompute = precompute;
   o.cache = cache;
@@ -96,11 +97,13 @@ TEST_CASE("exact: fully lit points see the whole light, fully shadowed ones noth
   const Scene small = tiny(0.4);
   const auto ms = method(small, "visible");
   const SurfaceHit lit{0, {1.8, 0, 1.8}, {0, 1, 0}};
-  CHECK(exact_e(small, ms, lit) == Approx(irradiance(lit.x, lit.n, s.lights[0].vertices, 10.0)).epsilon(1e-12));
+  CHECK(exact_e(small, ms, lit) ==
+        Approx(irradiance(lit.x, lit.n, s.lights[0].vertices, 10.0)).epsilon(1e-12));
   CHECK(m.counter->counts().built < m.counter->counts().pairs);  // lazy: only what was queried
 }
 
-TEST_CASE("exact irradiance agrees with high-spp sampling: penumbrae, a tilted receiver, a light cut by a wall") {
+TEST_CASE(
+    "exact irradiance agrees with high-spp sampling: penumbrae, a tilted receiver, a light cut by a wall") {
   const Scene s = tiny(0.4);
   const auto m = method(s, "visible");
   agrees_with_sampling(s, m, {0, {0.6, 0, 0.1}, {0, 1, 0}});
@@ -175,7 +178,8 @@ TEST_CASE("exact: trees grown from a frame's points give the whole trees' irradi
     double sum = 0;
     for (const auto& p : parts) sum += projected_solid_angle(h.x, h.n, p);
     CHECK(std::abs(phi - sum) <= 1e-12 * whole);
-    CHECK(std::abs(phi - all.visibility->visible_solid_angle(0, std::size_t(h.face), h.x, h.n)) <= 1e-12 * whole);
+    CHECK(std::abs(phi - all.visibility->visible_solid_angle(0, std::size_t(h.face), h.x, h.n)) <=
+          1e-12 * whole);
   }
   CHECK(checked > 300);
   CHECK(grown.counter->counts().inner_nodes <= all.counter->counts().inner_nodes);

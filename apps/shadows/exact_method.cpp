@@ -11,8 +11,8 @@
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/scene/hash.hpp"
 #include "shadows/exact_visibility.hpp"
-#include "shadows/ray_scene.hpp"
 #include "shadows/progress.hpp"
+#include "shadows/ray_scene.hpp"
 
 namespace nvis::shadows {
 
@@ -73,9 +73,8 @@ void build_visible(ExactVisibility<K>& vis, const scene::Scene& s, const Frame& 
   std::vector<std::size_t> seen;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!points[i].empty()) seen.push_back(i);
-  for_each_pair(seen.size(), threads, "exact precomputation", [&](std::size_t k) {
-    vis.expand(seen[k], points[seen[k]]);
-  });
+  for_each_pair(seen.size(), threads, "exact precomputation",
+                [&](std::size_t k) { vis.expand(seen[k], points[seen[k]]); });
 }
 
 template <class K>

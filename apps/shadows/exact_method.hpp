@@ -19,7 +19,7 @@ struct ExactOptions {
   std::string precompute = "all";   // all, or visible: only the pairs and cells the frame reaches
   std::string cache;                // file for the precomputation, or empty
   int threads = 0;
-  const Frame* frame = nullptr;     // for precompute = visible
+  const Frame* frame = nullptr;  // for precompute = visible
 };
 
 struct ExactMethod {

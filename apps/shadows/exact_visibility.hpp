@@ -62,7 +62,8 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
       return scene::projected_solid_angle_of(x, n, scene_.lights[light].vertices);
     double phi = 0;
     if (slot.kind == PairKind::Structure)
-      slot.query->visit_near(x.array(), [&](const auto& piece) { phi += scene::projected_solid_angle_of(x, n, piece); });
+      slot.query->visit_near(x.array(),
+                             [&](const auto& piece) { phi += scene::projected_solid_angle_of(x, n, piece); });
     return phi;
   }
 
@@ -131,7 +132,8 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
     const auto start = std::chrono::steady_clock::now();
     f();
     build_ns_ += std::uint64_t(
-        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count());
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start)
+            .count());
   }
 
   void make(std::size_t i, Slot& slot) const {

@@ -9,11 +9,11 @@
 // deterministic, so the outputs have fixed checksums (scenes/meshes.sha256).
 // Output is written to a temporary name and renamed, as make_scenes does.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -28,12 +28,15 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
-std::string temporary(const std::string& file) { return file + ".part" + std::to_string(getpid()); }
+std::string temporary(const std::string& file) {
+  return file + ".part" + std::to_string(getpid());
+}
 
 bool finish(const std::string& tmp, const std::string& file) {
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
-  if (ec) std::cerr << "nvis_make_meshes: cannot rename " << tmp << " to " << file << ": " << ec.message() << "\n";
+  if (ec)
+    std::cerr << "nvis_make_meshes: cannot rename " << tmp << " to " << file << ": " << ec.message() << "\n";
   return !ec;
 }
 
@@ -45,13 +48,15 @@ bool write_ground(const std::string& file, int n, double half) {
     char line[128];
     for (int i = 0; i <= n; ++i)
       for (int j = 0; j <= n; ++j) {
-        std::snprintf(line, sizeof line, "v %.17g 0 %.17g\n", -half + 2 * half * i / n, -half + 2 * half * j / n);
+        std::snprintf(line, sizeof line, "v %.17g 0 %.17g\n", -half + 2 * half * i / n,
+                      -half + 2 * half * j / n);
         out << line;
       }
     const auto id = [n](int i, int j) { return i * (n + 1) + j + 1; };
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
-        out << "f " << id(i, j) << ' ' << id(i, j + 1) << ' ' << id(i + 1, j + 1) << ' ' << id(i + 1, j) << '\n';
+        out << "f " << id(i, j) << ' ' << id(i, j + 1) << ' ' << id(i + 1, j + 1) << ' ' << id(i + 1, j)
+            << '\n';
     if (!out.flush()) return false;
   }
   return finish(tmp, file);
@@ -72,7 +77,8 @@ bool write(const Mesh& m, const std::string& file) {
 }
 
 int usage() {
-  std::cerr << "usage: nvis_make_meshes ground OUT.obj N HALF | loop IN OUT.off | decimate IN OUT.off FACES\n";
+  std::cerr
+      << "usage: nvis_make_meshes ground OUT.obj N HALF | loop IN OUT.off | decimate IN OUT.off FACES\n";
   return 2;
 }
 
@@ -81,7 +87,8 @@ int usage() {
 int main(int argc, char** argv) {
   if (argc < 4) return usage();
   const std::string cmd = argv[1];
-  if (cmd == "ground" && argc == 5) return write_ground(argv[2], std::atoi(argv[3]), std::atof(argv[4])) ? 0 : 1;
+  if (cmd == "ground" && argc == 5)
+    return write_ground(argv[2], std::atoi(argv[3]), std::atof(argv[4])) ? 0 : 1;
   Mesh m;
   if ((cmd == "loop" && argc == 4) || (cmd == "decimate" && argc == 5)) {
     if (!read(argv[2], m)) return 1;

@@ -57,7 +57,8 @@ double light_distance(const scene::AreaLight& light, const Vec3& o, const Vec3& 
 
 // Stratified estimate of E / L: jittered strata first, then uniform
 // samples; shadow rays go in packets of RayScene::kPacket.
-double estimate_phi(const LightSampler& sampler, const RayScene& rays, const SurfaceHit& hit, int spp, Pcg32& rng) {
+double estimate_phi(const LightSampler& sampler, const RayScene& rays, const SurfaceHit& hit, int spp,
+                    Pcg32& rng) {
   const int k = int(std::sqrt(double(spp)));
   const int strata = k * k;
   const Vec3 lifted = hit.x + rays.offset() * hit.n;
@@ -98,7 +99,9 @@ Vec3 reflected(const scene::Scene& s, const SurfaceHit& hit, const Vec3& irradia
   return (1.0 / std::numbers::pi) * (s.meshes[s.faces[std::size_t(hit.face)].mesh].albedo * irradiance);
 }
 
-Rgb to_rgb(const Vec3& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
+Rgb to_rgb(const Vec3& v) {
+  return {float(v[0]), float(v[1]), float(v[2])};
+}
 
 // The pixel's radiance if it sees a light or nothing; false if it needs shading.
 bool unshaded(const scene::Scene& s, const Frame& f, std::size_t i, Rgb& out) {
@@ -127,7 +130,8 @@ Frame trace_primary(const scene::Scene& s, const RayScene& rays, const RenderOpt
       const std::size_t i = std::size_t(y) * std::size_t(f.width) + std::size_t(x);
       const Vec3 d = camera.direction(x, y);
       f.hits[i] = rays.intersect(camera.origin(), d);
-      double t = f.hits[i].face >= 0 ? scene::norm(f.hits[i].x - camera.origin()) : std::numeric_limits<double>::infinity();
+      double t = f.hits[i].face >= 0 ? scene::norm(f.hits[i].x - camera.origin())
+                                     : std::numeric_limits<double>::infinity();
       for (std::size_t l = 0; l < s.lights.size(); ++l) {
         const double tl = light_distance(s.lights[l], camera.origin(), d);
         if (tl < t) t = tl, f.light[i] = std::int32_t(l);
@@ -137,8 +141,8 @@ Frame trace_primary(const scene::Scene& s, const RayScene& rays, const RenderOpt
   return f;
 }
 
-Vec3 sampled_irradiance(const scene::Scene& s, const RayScene& rays, const SurfaceHit& hit, std::size_t light, int spp,
-                        Pcg32& rng) {
+Vec3 sampled_irradiance(const scene::Scene& s, const RayScene& rays, const SurfaceHit& hit, std::size_t light,
+                        int spp, Pcg32& rng) {
   const LightSampler sampler(s.lights[light].vertices);
   return estimate(s.lights[light], sampler, rays, hit, spp, rng);
 }
@@ -149,7 +153,8 @@ Vec3 exact_irradiance(const scene::Scene& s, const SurfaceHit& hit, std::size_t 
   return vis.visible_solid_angle(light, std::size_t(hit.face), hit.x, hit.n) * s.lights[light].radiance;
 }
 
-Image shade_sampled(const scene::Scene& s, const RayScene& rays, const Frame& f, int spp, const RenderOptions& o) {
+Image shade_sampled(const scene::Scene& s, const RayScene& rays, const Frame& f, int spp,
+                    const RenderOptions& o) {
   std::vector<LightSampler> samplers;
   for (const auto& l : s.lights) samplers.emplace_back(l.vertices);
   Image image(f.width, f.height);
@@ -167,7 +172,8 @@ Image shade_sampled(const scene::Scene& s, const RayScene& rays, const Frame& f,
   return image;
 }
 
-Image shade_exact(const scene::Scene& s, const Frame& f, const scene::LightVisibility& vis, const RenderOptions& o) {
+Image shade_exact(const scene::Scene& s, const Frame& f, const scene::LightVisibility& vis,
+                  const RenderOptions& o) {
   Image image(f.width, f.height);
   for_rows(f.height, o, "exact", [&](int y) {
     for (int x = 0; x < f.width; ++x) {

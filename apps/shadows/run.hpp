@@ -16,8 +16,8 @@ struct ShadowsOptions {
   int reference_spp = 4096;        // 0: no reference image, no RMSE
   int threads = 0;                 // 0: all cores
   std::string kernel = "filtered";
-  std::string precompute = "all";
-  std::string cache;               // default: <out>/visibility-<hash>.nvis
+  std::string precompute = "visible";
+  std::string cache;  // default: <out>/visibility-<hash>.nvis
   std::uint64_t seed = 1;
   double diff_gain = 32;
 };
@@ -25,10 +25,10 @@ struct ShadowsOptions {
 // One rendered image and what it cost.
 struct ImageResult {
   std::string name, file;
-  int spp = 0;                // 0 for the exact method
-  double seconds = 0;         // wall clock: primary rays + shading
-  double cpu_seconds = 0;     // CPU time of all threads, the same work
-  double rmse = -1, psnr = 0; // against the reference; -1 without one
+  int spp = 0;                 // 0 for the exact method
+  double seconds = 0;          // wall clock: primary rays + shading
+  double cpu_seconds = 0;      // CPU time of all threads, the same work
+  double rmse = -1, psnr = 0;  // against the reference; -1 without one
 };
 
 // Returns the process exit status; throws nvis::Error on bad input.

@@ -23,7 +23,8 @@ class LightVisibility {
                              std::vector<Polygon>& out) const = 0;
   // Lambert's Phi of that part for the unit normal n (irradiance.hpp): the
   // sum over visible_parts, which a method may compute without them.
-  virtual double visible_solid_angle(std::size_t light, std::size_t receiver, const Vec3& x, const Vec3& n) const {
+  virtual double visible_solid_angle(std::size_t light, std::size_t receiver, const Vec3& x,
+                                     const Vec3& n) const {
     thread_local std::vector<Polygon> parts;
     parts.clear();
     visible_parts(light, receiver, x, parts);

@@ -90,7 +90,8 @@ struct VisibilityStructure {
 template <class K, std::size_t n>
 void count_nodes(VisibilityStructure<K, n>& s) {
   BuildStats& st = s.stats;
-  st.inner_nodes = st.leaves = st.visible_leaves = st.occluded_leaves = st.empty_leaves = st.pending_leaves = 0;
+  st.inner_nodes = st.leaves = st.visible_leaves = st.occluded_leaves = st.empty_leaves = st.pending_leaves =
+      0;
   for (std::uint32_t id = 0; id < s.nodes.size(); ++id) {
     const BspNode& node = s.nodes[id];
     if (!node.leaf()) {

@@ -53,7 +53,8 @@ class BspBuilder {
   // counted) by the caller.
   void start(std::vector<std::vector<Admitted>> given) {
     for (std::uint32_t p = 0; p < s_.shaft.pieces.size(); ++p) {
-      s_.blockers.push_back(p < given.size() ? std::move(given[p]) : admitted_blockers<K, n>(s_, p, s_.stats));
+      s_.blockers.push_back(p < given.size() ? std::move(given[p])
+                                             : admitted_blockers<K, n>(s_, p, s_.stats));
       classes_.emplace_back();
       piece_ = p;
       const std::uint32_t root = add_leaf(s_.shaft.pieces[p].cone, none);
@@ -381,10 +382,11 @@ class BspBuilder {
   // The flats that are one stored plane (bsp.hpp's copies), as their
   // blockers are resolved: held by the class until it is stored.
   void add_copy(Stored& at, const PlaneSource& src) {
-    if (at.index < 0) at.copies.push_back(src);
-    else s_.copies[std::size_t(at.index)].push_back(src);
+    if (at.index < 0)
+      at.copies.push_back(src);
+    else
+      s_.copies[std::size_t(at.index)].push_back(src);
   }
-
 
   // A piece's classes of planes (resolved()): the deque's elements stay
   // put (select() keeps a pointer to one) while later ones are added.
@@ -398,9 +400,9 @@ class BspBuilder {
   const Blocker<K, n>* blocker_ = nullptr;
   const std::vector<SamePlane>* refs_ = nullptr;  // the current blocker's planes' classes
   std::vector<Stored>* stored_ = nullptr;         // ... of its piece
-  std::vector<std::uint32_t> parent_;      // by node id
-  std::vector<std::uint32_t> node_piece_;  // by node id
-  std::deque<PieceClasses> classes_;       // by piece
+  std::vector<std::uint32_t> parent_;             // by node id
+  std::vector<std::uint32_t> node_piece_;         // by node id
+  std::deque<PieceClasses> classes_;              // by piece
   std::uint32_t piece_ = 0, occluder_ = 0;
   bool drop_done_cells_ = false;
   std::vector<std::uint32_t> visible_;

@@ -8,9 +8,8 @@
 // 3x3 determinant of exact lines, without a chain of constructions.
 // Such signs are common, not rare: the lines of two edges of a mesh that
 // share a vertex v meet exactly where the line from p through v meets A.
-#include <boost/container/small_vector.hpp>
-
 #include <array>
+#include <boost/container/small_vector.hpp>
 #include <cstdint>
 
 #include "nvis/kernels/interval.hpp"

@@ -72,9 +72,12 @@ class Collapser {
   Uniform leaf_label(std::uint32_t id) const {
     if (s_.is_pending(id)) return Uniform::Mixed;
     switch (s_.nodes[id].label) {
-      case Label::Visible: return Uniform::Visible;
-      case Label::Occluded: return Uniform::Occluded;
-      case Label::Empty: return Uniform::Any;
+      case Label::Visible:
+        return Uniform::Visible;
+      case Label::Occluded:
+        return Uniform::Occluded;
+      case Label::Empty:
+        return Uniform::Any;
     }
     return Uniform::Mixed;
   }
@@ -91,7 +94,10 @@ class Collapser {
       BspNode& leaf = nodes_[out];
       leaf.plane = -1;
       leaf.pos = leaf.neg = 0;
-      if (!node.leaf()) leaf.label = u == Uniform::Visible ? Label::Visible : u == Uniform::Occluded ? Label::Occluded : Label::Empty;
+      if (!node.leaf())
+        leaf.label = u == Uniform::Visible    ? Label::Visible
+                     : u == Uniform::Occluded ? Label::Occluded
+                                              : Label::Empty;
       if (node.leaf() && id < s_.cells.size()) cells_[out] = std::move(s_.cells[id]);
       return out;
     }

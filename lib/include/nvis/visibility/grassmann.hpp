@@ -30,9 +30,8 @@
 #include <utility>
 #include <vector>
 
-#include "nvis/kernels/filtered.hpp"
-
 #include "nvis/algebra/products.hpp"
+#include "nvis/kernels/filtered.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
 
 namespace nvis {

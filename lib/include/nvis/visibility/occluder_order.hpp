@@ -125,7 +125,8 @@ std::vector<std::uint32_t> occluder_order(const std::vector<Point<n>>& a, const 
 // split nothing: on a scanned mesh over a ground, half the build time of
 // the biggest-blockers order and a fifth of its nodes (docs/shadows.md).
 template <std::size_t n>
-std::vector<std::uint32_t> nearest_order(const std::vector<Point<n>>& a, const std::vector<Face<n>>& occluders) {
+std::vector<std::uint32_t> nearest_order(const std::vector<Point<n>>& a,
+                                         const std::vector<Face<n>>& occluders) {
   const Point<n> c = detail::sample_points<n>(a)[0];
   std::vector<double> d(occluders.size(), 0);
   for (std::size_t o = 0; o < occluders.size(); ++o) {

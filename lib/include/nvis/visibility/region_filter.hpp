@@ -64,7 +64,11 @@ class PolygonFilter {
 
   // `drop`, `sign`: the chart of H_A (RegionQuery::chart_covector).
   PolygonFilter(const VisibilityStructure<K, 3>& s, std::size_t drop, int sign, std::vector<Root> roots)
-      : s_(s), ha_(K::template first_enclosure<4>(s.shaft.ha)), drop_(drop), sign_(sign), roots_(std::move(roots)) {
+      : s_(s),
+        ha_(K::template first_enclosure<4>(s.shaft.ha)),
+        drop_(drop),
+        sign_(sign),
+        roots_(std::move(roots)) {
     RoundingGuard guard;
     planes_.reserve(s.planes.size());
     for (std::size_t i = 0; i < s.planes.size(); ++i) add_plane(i);
@@ -254,7 +258,8 @@ class PolygonFilter {
         if (l.kind == ChartLine::Kind::Blocker)
           slot.u = restricted(f.restriction(K::template first_enclosure<6>(*f.blocker_planes_[l.index])));
         else
-          slot.u = restricted(l.kind == ChartLine::Kind::Plane ? f.planes_[l.index] : f.roots_[root].cone_maps[l.index]);
+          slot.u = restricted(l.kind == ChartLine::Kind::Plane ? f.planes_[l.index]
+                                                               : f.roots_[root].cone_maps[l.index]);
       }
       return slot.u;
     }
@@ -298,7 +303,8 @@ class PolygonFilter {
       return w;
     }
 
-    static std::array<Interval, 3> cross_iv(const std::array<Interval, 3>& a, const std::array<Interval, 3>& b) {
+    static std::array<Interval, 3> cross_iv(const std::array<Interval, 3>& a,
+                                            const std::array<Interval, 3>& b) {
       return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
     }
 
@@ -394,7 +400,8 @@ class PolygonFilter {
     // would cut them from the leaf's cell (RegionQuery::through_blockers), a
     // region that nothing of is left ending its walk. A receiver that few
     // pixels see is answered this way, without a tree.
-    bool through_blockers(std::size_t k, const ChartPolygon& r, std::size_t root, std::vector<ChartPolygon>& seen) {
+    bool through_blockers(std::size_t k, const ChartPolygon& r, std::size_t root,
+                          std::vector<ChartPolygon>& seen) {
       if (k == f.s_.blockers[root].size()) {
         seen.push_back(r);
         return true;
