@@ -15,17 +15,20 @@ deps:
 # BENCH=ON also builds the benchmarks (make bench); the test and demo builds
 # leave them out, which keeps make test well inside its time budget.
 BENCH ?= OFF
+# Warnings are errors in nvis's own targets (make test is what CI runs);
+# WERROR=OFF builds through them.
+WERROR ?= ON
 
 build: deps
 	@mkdir -p build
-	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DNVIS_BUILD_BENCH=$(BENCH) > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
+	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DNVIS_BUILD_BENCH=$(BENCH) -DNVIS_WERROR=$(WERROR) > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
 	@cmake --build $(RELEASE) -j$(JOBS)
 
 # Line tables only (-g1): sanitizer reports keep file:line, and the second
 # build of the suite costs less than with full debug information.
 asan: deps
 	@mkdir -p build
-	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
+	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF -DNVIS_WERROR=$(WERROR) > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
 	@cmake --build $(ASAN) -j$(JOBS)
 
 test-release: build
@@ -40,7 +43,7 @@ test: test-release test-asan
 # The demo builds only what it runs: the CLI and the scenes' meshes.
 demo: deps
 	@mkdir -p build
-	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DNVIS_BUILD_BENCH=$(BENCH) > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
+	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DNVIS_BUILD_BENCH=$(BENCH) -DNVIS_WERROR=$(WERROR) > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
 	@cmake --build $(RELEASE) -j$(JOBS) --target nvis_cli nvis_scenes nvis_demo_meshes
 	@scripts/demo.sh $(RELEASE)
 

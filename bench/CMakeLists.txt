@@ -5,6 +5,7 @@
 # without one. CGAL's Epick_d (the anchor of the predicate benchmarks) needs
 # Eigen3: a file that uses it gets NVIS_HAVE_EIGEN3 when Eigen3 is present.
 find_package(benchmark REQUIRED)
+find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.1 QUIET NO_MODULE)
 if(Eigen3_FOUND)
   include(CGAL_Eigen3_support)
@@ -14,8 +15,8 @@ file(GLOB NVIS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench
 foreach(src IN LISTS NVIS_BENCH_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE nvis::nvis nvis_instances benchmark::benchmark)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE nvis::nvis nvis_instances nvis_testing benchmark::benchmark CLI11::CLI11)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   nvis_warnings(${name})
 
   set(libs "")

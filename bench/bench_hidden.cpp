@@ -1,8 +1,8 @@
-// Hidden polygon-to-polygon queries in 3-space (issue 5, section 5): the
+// Hidden polygon-to-polygon queries in 3-space: the
 // Haumont-Makinen-Nirenstein anchor (EGSR 2005) is 6.6 ms per hidden and
 // 4.3 ms per visible query on a 26,000-triangle city scene. The scenes are
 // walls of many triangles between two unit squares, their answers known by
-// construction (tests/generators/walls.hpp): a tiled wall (tiles sharing
+// construction (testing/include/nvis/testing/walls.hpp): a tiled wall (tiles sharing
 // edges), a staggered wall (tiles overlapping at random depths), a wall of
 // windows with wide, overlapping plates behind (hidden: a holed wall in
 // front of a closed layer) and with narrow ones (partial, through oblique lines the
@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "common/cpu_time.hpp"
-#include "generators/walls.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/walls.hpp"
 #include "nvis/visibility/visibility.hpp"
 
 namespace {

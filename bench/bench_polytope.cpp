@@ -25,9 +25,10 @@
 #include <string>
 #include <utility>
 
+#include "common/flags.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/kernels/mpfr.hpp"
-#include "nvis/polytope/nonminimal_polytope.hpp"
+#include "nvis/testing/nonminimal_polytope.hpp"
 #include "stability/chains.hpp"
 #include "stability/cpu_table.hpp"
 #include "stability/polytope_inputs.hpp"
@@ -245,26 +246,10 @@ void register_dimension() {
   }
 }
 
-// Our own flag: --ratio_csv=PATH writes the final table as CSV.
-std::string take_csv_flag(int& argc, char** argv) {
-  const std::string flag = "--ratio_csv=";
-  std::string path;
-  int out = 0;
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a.rfind(flag, 0) == 0)
-      path = a.substr(flag.size());
-    else
-      argv[out++] = argv[i];
-  }
-  argc = out;
-  return path;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string csv = take_csv_flag(argc, argv);
+  const std::string csv = nvis::bench::take_extra_flags(argc, argv).ratio_csv;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   register_dimension<2>();

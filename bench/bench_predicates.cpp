@@ -6,21 +6,20 @@
 // kernels' signs differ from Exact's and how often each stage of Filtered
 // decided.
 #include <benchmark/benchmark.h>
-
+#include <gmpxx.h>
 #include <unistd.h>
 
+#include <boost/multiprecision/cpp_int.hpp>
 #include <cstdio>
 #include <string>
 #include <utility>
 
 #include "common/cases.hpp"
+#include "common/flags.hpp"
 #include "common/ratio_reporter.hpp"
 #include "nvis/geometry/stabs.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/kernels/mpfr.hpp"
-
-#include <boost/multiprecision/cpp_int.hpp>
-#include <gmpxx.h>
 
 #ifdef NVIS_HAVE_EIGEN3
 #include <CGAL/Epick_d.h>
@@ -29,8 +28,8 @@
 namespace {
 
 using namespace nvis;
-using nvis::bench::num_cases;
 using gen::InputClass;
+using nvis::bench::num_cases;
 
 constexpr std::array<InputClass, 3> timed_classes{InputClass::Random, InputClass::Degenerate,
                                                   InputClass::NearDegenerate};
@@ -102,13 +101,16 @@ void register_det_types() {
   namespace mp = boost::multiprecision;
   const std::string g = "det_type/n=" + std::to_string(n) + "/degenerate/";
   benchmark::RegisterBenchmark((g + "double").c_str(), bm_det_type<double, n>)->Unit(benchmark::kNanosecond);
-  benchmark::RegisterBenchmark((g + "mpzf").c_str(), bm_det_type<CGAL::Mpzf, n>)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark((g + "mpzf").c_str(), bm_det_type<CGAL::Mpzf, n>)
+      ->Unit(benchmark::kNanosecond);
   benchmark::RegisterBenchmark((g + "mpz").c_str(), bm_det_type<mpz_class, n>)->Unit(benchmark::kNanosecond);
   benchmark::RegisterBenchmark((g + "mpq").c_str(), bm_det_type<mpq_class, n>)->Unit(benchmark::kNanosecond);
-  benchmark::RegisterBenchmark((g + "cpp_int").c_str(), bm_det_type<mp::cpp_int, n>)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark((g + "cpp_int").c_str(), bm_det_type<mp::cpp_int, n>)
+      ->Unit(benchmark::kNanosecond);
   benchmark::RegisterBenchmark((g + "cpp_rational").c_str(), bm_det_type<mp::cpp_rational, n>)
       ->Unit(benchmark::kNanosecond);
-  benchmark::RegisterBenchmark((g + "residues4").c_str(), bm_det_type<Residues<4>, n>)->Unit(benchmark::kNanosecond);
+  benchmark::RegisterBenchmark((g + "residues4").c_str(), bm_det_type<Residues<4>, n>)
+      ->Unit(benchmark::kNanosecond);
 }
 
 template <class K, std::size_t n>
@@ -125,17 +127,20 @@ void report_signs(InputClass c) {
   for (const auto& s : bench::side_cases<n>(c)) benchmark::DoNotOptimize(side<Filtered, n>(s.p, s.q, s.flat));
   const FilterStats f = filter_stats();
   // What orientation's column filter settled never reaches Filtered::sign.
-  const unsigned long long column = num_cases - (f.static_hits + f.modular_hits + f.interval_hits + f.exact_calls);
+  const unsigned long long column =
+      num_cases - (f.static_hits + f.modular_hits + f.interval_hits + f.exact_calls);
   std::size_t stab_wrong = 0;
   const auto& de = bench::stab_cases<Double, n>(c);
   const auto& ex = bench::stab_cases<Exact, n>(c);
   for (std::size_t i = 0; i < de.size(); ++i)
-    stab_wrong += stabs<Double, n>(de[i].p, de[i].q, de[i].face) != stabs<Exact, n>(ex[i].p, ex[i].q, ex[i].face);
-  std::printf("n=%zu %-10s side wrong: double %4zu  mpfr106 %4zu  mpfr212 %4zu   stabs wrong: double %4zu   "
-              "filtered stages: column %4llu static %4llu modular %4llu interval %4llu exact %4llu   (of %zu)\n",
-              n, std::string(to_string(c)).c_str(), side_disagreements<Double, n>(c),
-              side_disagreements<Mpfr<106>, n>(c), side_disagreements<Mpfr<212>, n>(c), stab_wrong, column, f.static_hits,
-              f.modular_hits, f.interval_hits, f.exact_calls, num_cases);
+    stab_wrong +=
+        stabs<Double, n>(de[i].p, de[i].q, de[i].face) != stabs<Exact, n>(ex[i].p, ex[i].q, ex[i].face);
+  std::printf(
+      "n=%zu %-10s side wrong: double %4zu  mpfr106 %4zu  mpfr212 %4zu   stabs wrong: double %4zu   "
+      "filtered stages: column %4llu static %4llu modular %4llu interval %4llu exact %4llu   (of %zu)\n",
+      n, std::string(to_string(c)).c_str(), side_disagreements<Double, n>(c),
+      side_disagreements<Mpfr<106>, n>(c), side_disagreements<Mpfr<212>, n>(c), stab_wrong, column,
+      f.static_hits, f.modular_hits, f.interval_hits, f.exact_calls, num_cases);
 }
 
 template <class K, std::size_t n>
@@ -168,37 +173,20 @@ void for_dimensions(std::index_sequence<n...>) {
   (register_det_types<n + 2>(), ...);
 }
 
-// Our own flag: --ratio_csv=PATH writes the ratio table as CSV.
-std::string take_csv_flag(int& argc, char** argv) {
-  const std::string flag = "--ratio_csv=";
-  std::string path;
-  int out = 0;
-  for (int i = 0; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a.rfind(flag, 0) == 0)
-      path = a.substr(flag.size());
-    else
-      argv[out++] = argv[i];
-  }
-  argc = out;
-  return path;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  const std::string csv = take_csv_flag(argc, argv);
+  const std::string csv = nvis::bench::take_extra_flags(argc, argv).ratio_csv;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   for_dimensions(std::make_index_sequence<4>{});
   const auto colour = isatty(fileno(stdout)) ? benchmark::ConsoleReporter::OO_Defaults
                                              : benchmark::ConsoleReporter::OO_Tabular;
   nvis::bench::RatioReporter reporter(colour,
-                                      {"double", "filtered", "exact", "mpfr106", "mpfr212", "epick_d", "mpzf", "mpz",
-                                       "mpq", "cpp_int", "cpp_rational", "residues4"},
-                                      "double",
-                                      "filtered", "epick_d", csv);
+                                      {"double", "filtered", "exact", "mpfr106", "mpfr212", "epick_d", "mpzf",
+                                       "mpz", "mpq", "cpp_int", "cpp_rational", "residues4"},
+                                      "double", "filtered", "epick_d", csv);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   return 0;

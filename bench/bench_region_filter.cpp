@@ -1,5 +1,5 @@
 // The from-point query in 3-space with and without its interval filter
-// (visibility/region_filter.hpp): a light quad over a receiver, under a
+// (visibility/region/region_filter.hpp): a light quad over a receiver, under a
 // triangulated g x g grid of occluders at three heights with random holes,
 // whose triangles share edges and vertices like a mesh's (the concurrent
 // lines that make exact signs). "descent" is the same query with the filter
@@ -12,8 +12,8 @@
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/build.hpp"
-#include "nvis/visibility/region.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/tree/build.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The visibility structure (issue 5, section 5).
+// The visibility structure.
 //
 // 1. Node counts with and without each modelling option (a table).
 // 2. The sweep (a table): BSP build time and node count against the number
@@ -41,10 +41,10 @@
 #include <vector>
 
 #include "common/cpu_time.hpp"
-#include "generators/inputs.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/region.hpp"
+#include "nvis/testing/inputs.hpp"
+#include "nvis/visibility/region/region.hpp"
 #include "nvis/visibility/visibility.hpp"
 
 namespace {

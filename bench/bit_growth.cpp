@@ -1,4 +1,4 @@
-// Bit growth of exact vertices along chains of splits (issue 3, Sect. 3):
+// Bit growth of exact vertices along chains of splits:
 // for n = 2..5, chains of up to NVIS_BIT_LENGTH (default 60) random splits
 // that really cut (stability/polytope_inputs.hpp), NVIS_BIT_CHAINS chains
 // per n (default 4), replayed with the Exact kernel; the chain keeps its

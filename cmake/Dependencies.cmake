@@ -1,6 +1,7 @@
 # Every dependency is a Debian 12 package (scripts/install-deps.sh).
 find_package(CGAL 5.5 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+include(${CMAKE_CURRENT_LIST_DIR}/nvisNumbers.cmake)
 
 # Interval arithmetic needs the compiler to respect rounding modes and never
 # to contract a*b+c into an fma that the error analysis did not count.

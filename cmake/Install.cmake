@@ -12,4 +12,5 @@ configure_package_config_file(cmake/nvisConfig.cmake.in ${CMAKE_CURRENT_BINARY_D
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/nvisConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/nvisConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/nvisConfigVersion.cmake
+              cmake/nvisNumbers.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/nvis COMPONENT nvis_library)

@@ -3,10 +3,11 @@
 # with -DNVIS_LIBFUZZER=ON and clang (scripts/build-fuzzers.sh).
 add_library(nvis_fuzz_checks INTERFACE)
 target_include_directories(nvis_fuzz_checks INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nvis_fuzz_checks INTERFACE nvis::nvis)
+target_link_libraries(nvis_fuzz_checks INTERFACE nvis::nvis nvis_testing)
 
 add_executable(nvis-fuzz driver/nvis_fuzz.cpp)
-target_link_libraries(nvis-fuzz PRIVATE nvis_fuzz_checks nvis_instances)
+find_package(CLI11 REQUIRED)
+target_link_libraries(nvis-fuzz PRIVATE nvis_fuzz_checks nvis_instances CLI11::CLI11)
 nvis_warnings(nvis-fuzz)
 
 # At most about a minute over all four dimensions (the time budget bounds it

@@ -5,5 +5,5 @@ target_include_directories(nvis_kernels INTERFACE $<BUILD_INTERFACE:${CMAKE_CURR
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(nvis_kernels INTERFACE cxx_std_20)
 target_compile_options(nvis_kernels INTERFACE -frounding-math -ffp-contract=off)
-target_link_libraries(nvis_kernels INTERFACE CGAL::CGAL Boost::headers gmpxx gmp mpfr)
+target_link_libraries(nvis_kernels INTERFACE CGAL::CGAL Boost::headers nvis::gmpxx nvis::gmp nvis::mpfr)
 set_target_properties(nvis_kernels PROPERTIES EXPORT_NAME kernels)

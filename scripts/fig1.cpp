@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/cells.hpp"
-#include "nvis/visibility/locate.hpp"
+#include "nvis/visibility/tree/cells.hpp"
+#include "nvis/visibility/tree/locate.hpp"
 #include "nvis/visibility/visibility.hpp"
 
 using namespace nvis;
@@ -25,25 +25,29 @@ struct P2 {
   double x, y;
 };
 
-P2 chart(const std::array<double, 3>& l) { return {l[0] / -l[2], l[1] / -l[2]}; }
+P2 chart(const std::array<double, 3>& l) {
+  return {l[0] / -l[2], l[1] / -l[2]};
+}
 
 // A convex polygon's vertices in angular order around their centroid.
 std::vector<P2> ordered(std::vector<P2> p) {
   P2 c{0, 0};
   for (auto q : p) c = {c.x + q.x / p.size(), c.y + q.y / p.size()};
-  std::sort(p.begin(), p.end(), [c](P2 a, P2 b) { return std::atan2(a.y - c.y, a.x - c.x) < std::atan2(b.y - c.y, b.x - c.x); });
+  std::sort(p.begin(), p.end(),
+            [c](P2 a, P2 b) { return std::atan2(a.y - c.y, a.x - c.x) < std::atan2(b.y - c.y, b.x - c.x); });
   return p;
 }
 
 void polygon(const std::vector<P2>& p, const char* fill, double ox, double oy, double s) {
-  std::printf("<polygon fill=\"%s\" fill-opacity=\"0.45\" stroke=\"black\" stroke-width=\"1\" points=\"", fill);
+  std::printf("<polygon fill=\"%s\" fill-opacity=\"0.45\" stroke=\"black\" stroke-width=\"1\" points=\"",
+              fill);
   for (auto q : p) std::printf("%.2f,%.2f ", ox + s * q.x, oy - s * q.y);
   std::printf("\"/>\n");
 }
 
 void segment(P2 a, P2 b, const char* colour, double width, double ox, double oy, double s) {
-  std::printf("<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"%.1f\"/>\n", ox + s * a.x,
-              oy - s * a.y, ox + s * b.x, oy - s * b.y, colour, width);
+  std::printf("<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\" stroke-width=\"%.1f\"/>\n",
+              ox + s * a.x, oy - s * a.y, ox + s * b.x, oy - s * b.y, colour, width);
 }
 
 void text(double x, double y, const char* t) {
@@ -55,7 +59,8 @@ void text(double x, double y, const char* t) {
 int main() {
   const std::vector<Point<2>> A = {{0, 0}, {4, 0}}, B = {{1, 4}, {5, 4}}, O = {{1.5, 2}, {3, 2}};
   const auto s = build_visibility<K, 2>(A, B, {O});
-  std::printf("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"900\" height=\"420\" viewBox=\"0 0 900 420\">\n");
+  std::printf(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"900\" height=\"420\" viewBox=\"0 0 900 420\">\n");
   std::printf("<rect width=\"900\" height=\"420\" fill=\"white\"/>\n");
   // Left: the scene, scale 70 px per unit, origin at (40, 360).
   const double lx = 40, ly = 360, ls = 70;
@@ -92,8 +97,8 @@ int main() {
       polygon(ordered(poly), s.nodes[id].label == Label::Visible ? "#2a9d4a" : "#d62828", rx, ry, rs);
     });
   for (const auto& [q, vis] : dots)
-    std::printf("<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3\" fill=\"%s\" stroke=\"black\"/>\n", rx + rs * q.x, ry - rs * q.y,
-                vis ? "#2a9d4a" : "#d62828");
+    std::printf("<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3\" fill=\"%s\" stroke=\"black\"/>\n", rx + rs * q.x,
+                ry - rs * q.y, vis ? "#2a9d4a" : "#d62828");
   text(460, 24, "(b) cells of L2 in the chart (L01, L02) / -L12:");
   text(460, 44, "P_AB (visible, green), P_AOB (occluded, red)");
   std::printf("</svg>\n");

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/build.hpp"
-#include "nvis/visibility/region.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/tree/build.hpp"
 
 using namespace nvis;
 using K = Filtered;

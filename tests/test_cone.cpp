@@ -4,12 +4,12 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "error_rule.hpp"
 #include "nvis/geometry/line_space.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/lattice.hpp"
 #include "nvis/polytope/split.hpp"
-#include "nvis/polytope/validate.hpp"
+#include "nvis/testing/error_rule.hpp"
+#include "nvis/testing/validate.hpp"
 
 using namespace nvis;
 

@@ -1,7 +1,7 @@
 // Faces and Theorem 3, against an independent exact computation.
-#include <catch2/catch.hpp>
 #include <gmpxx.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
@@ -112,7 +112,8 @@ TEST_CASE("Theorem 3 agrees with an exact segment-simplex intersection, n = 2..5
 }
 
 TEST_CASE("faces drop points that are not extreme") {
-  const auto f = make_face<Filtered, 3>({{0, 0, 1}, {2, 0, 1}, {1, 0, 1}, {2, 2, 1}, {0, 2, 1}, {1, 1, 1}, {0, 0, 1}});
+  const auto f =
+      make_face<Filtered, 3>({{0, 0, 1}, {2, 0, 1}, {1, 0, 1}, {2, 2, 1}, {0, 2, 1}, {1, 1, 1}, {0, 0, 1}});
   CHECK(f.vertices.size() == 4);
   CHECK(f.boundary.size() == 4);
   const auto s = make_face<Exact, 2>({{0, 0}, {1, 1}, {3, 3}, {2, 2}});
@@ -135,14 +136,17 @@ TEST_CASE("bad faces and lines get an error that names the rule") {
   CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}}); }) == "face.too_few_points");
   CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 0, 0}}); }) == "face.too_few_points");
   CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}); }) == "face.degenerate");
-  CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}); }) == "face.not_planar");
+  CHECK(rule_of([] {
+          make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+        }) == "face.not_planar");
   CHECK(rule_of([] { make_face<Filtered, 2>({{0, 0}, {0, 0}}); }) == "face.too_few_points");
   const auto f = make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
   CHECK(rule_of([&] { stabs<Filtered, 3>({1, 1, 1}, {1, 1, 1}, f); }) == "line.distinct_points");
   CHECK(rule_of([&] { stabs<Filtered, 3>({1, 1, nan}, {1, 2, 1}, f); }) == "point.finite");
   // A near-planar face (off by one unit in the last place) is not planar.
-  CHECK(rule_of([] { make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0x1p-1074}}); }) ==
-        "face.not_planar");
+  CHECK(rule_of([] {
+          make_face<Filtered, 3>({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0x1p-1074}});
+        }) == "face.not_planar");
 }
 
 TEST_CASE("faces built at extreme magnitudes agree between Filtered and Exact") {
@@ -162,7 +166,8 @@ TEST_CASE("faces built at extreme magnitudes agree between Filtered and Exact") 
 
 TEST_CASE("a face with more points than the facet search can afford is refused, not left to hang") {
   std::vector<Point<5>> pts;
-  for (int i = 0; i < 200; ++i) pts.push_back({double(i), double(i * i % 7), double(i % 3), double(i % 5), 0});
+  for (int i = 0; i < 200; ++i)
+    pts.push_back({double(i), double(i * i % 7), double(i % 3), double(i % 5), 0});
   try {
     make_face<Filtered, 5>(pts);
     FAIL("no error");
@@ -172,6 +177,49 @@ TEST_CASE("a face with more points than the facet search can afford is refused, 
   }
   // A 64-gon in the 3-space is fine.
   std::vector<Point<3>> ring;
-  for (int i = 0; i < 64; ++i) ring.push_back({std::cos(i * 0.09817477042468103), std::sin(i * 0.09817477042468103), 1});
+  for (int i = 0; i < 64; ++i)
+    ring.push_back({std::cos(i * 0.09817477042468103), std::sin(i * 0.09817477042468103), 1});
   CHECK(make_face<Filtered, 3>(ring).vertices.size() >= 3);
+}
+
+namespace {
+
+// The rule a predicate's Error names, or "" when it answered.
+template <class F>
+std::string rule_of(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.rule();
+  }
+  return "";
+}
+
+template <class K>
+void check_non_finite_refused() {
+  const double bad[] = {std::nan(""), HUGE_VAL, -HUGE_VAL};
+  for (const double x : bad) {
+    for (std::size_t slot = 0; slot < 4; ++slot) {
+      HPoint<3> p{0, 0, 0, 1}, q{1, 0, 0, 1};
+      Flat<3> f{{HPoint<3>{0, 1, 0, 1}, HPoint<3>{0, 0, 1, 1}}, 1};
+      (slot == 0 ? p[0] : slot == 1 ? q[1] : slot == 2 ? f.points[0][2] : f.points[1][0]) = x;
+      INFO(K::name << " slot " << slot << " value " << x);
+      CHECK(rule_of([&] { side<K, 3>(p, q, f); }) == "point.finite");
+      CHECK(rule_of([&] {
+              orientation<K, 4>(std::array<HPoint<3>, 4>{p, q, f.points[0], f.points[1]});
+            }) == "point.finite");
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("side and orientation refuse NaN and infinite coordinates with an Error in every kernel") {
+  check_non_finite_refused<Double>();
+  check_non_finite_refused<Filtered>();
+  check_non_finite_refused<Exact>();
+  // The same points, finite, are answered (the line meets the flat's line
+  // off the segment: a definite sign).
+  const Flat<3> f{{HPoint<3>{0, 1, 0, 1}, HPoint<3>{0, 0, 1, 1}}, 1};
+  CHECK(side<Filtered, 3>({0, 0, 0, 1}, {1, 0, 0, 1}, f) == side<Exact, 3>({0, 0, 0, 1}, {1, 0, 0, 1}, f));
 }

@@ -4,12 +4,12 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "face_pair_cases.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/cone.hpp"
 #include "nvis/polytope/face_cut.hpp"
 #include "nvis/polytope/face_pair.hpp"
+#include "nvis/testing/face_pair_cases.hpp"
 
 using namespace nvis;
 using namespace nvis::testing;

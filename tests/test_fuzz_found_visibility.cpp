@@ -6,8 +6,8 @@
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/visibility_scenes.hpp"
 #include "nvis/visibility/visibility.hpp"
-#include "test_visibility_scenes.hpp"
 
 using namespace nvis;
 

@@ -10,9 +10,9 @@
 #include <random>
 #include <vector>
 
-#include "generators/inputs.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/grassmann.hpp"
+#include "nvis/testing/inputs.hpp"
+#include "nvis/visibility/witness/grassmann.hpp"
 
 using namespace nvis;
 

@@ -11,8 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "generators/inputs.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/inputs.hpp"
 
 using namespace nvis;
 

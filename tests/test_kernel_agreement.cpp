@@ -12,9 +12,9 @@
 #include <string>
 #include <utility>
 
-#include "generators/inputs.hpp"
 #include "nvis/geometry/stabs.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/inputs.hpp"
 
 namespace {
 

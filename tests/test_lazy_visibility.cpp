@@ -1,4 +1,4 @@
-// Lazy trees (visibility/lazy.hpp), collapsed trees (collapse.hpp) and the
+// Lazy trees (visibility/tree/lazy.hpp), collapsed trees (collapse.hpp) and the
 // walk of pending leaves, against references that do not share their code:
 // the whole tree's descent in the kernel (RegionQuery without its interval
 // filter), and exact segment tests of CGAL's kernel on the input doubles
@@ -14,11 +14,11 @@
 #include <cstdio>
 #include <vector>
 
-#include "generators/inputs.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/collapse.hpp"
-#include "nvis/visibility/lazy.hpp"
+#include "nvis/testing/inputs.hpp"
+#include "nvis/visibility/tree/collapse.hpp"
+#include "nvis/visibility/tree/lazy.hpp"
 
 using namespace nvis;
 using K = Filtered;

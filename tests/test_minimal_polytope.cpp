@@ -4,14 +4,14 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "face_pair_cases.hpp"
 #include "nvis/geometry/stabs.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/lattice.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
-#include "nvis/polytope/nonminimal_polytope.hpp"
-#include "nvis/polytope/validate.hpp"
+#include "nvis/testing/face_pair_cases.hpp"
+#include "nvis/testing/nonminimal_polytope.hpp"
+#include "nvis/testing/validate.hpp"
 
 using namespace nvis;
 using namespace nvis::testing;

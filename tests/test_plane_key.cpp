@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "generators/inputs.hpp"
 #include "nvis/geometry/flat.hpp"
 #include "nvis/geometry/line_space.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/plane_key.hpp"
+#include "nvis/testing/inputs.hpp"
+#include "nvis/visibility/tree/plane_key.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The protocol's promise for the polytope ops (issue 3 §4): `nvis query`
+// The protocol's promise for the polytope ops: `nvis query`
 // answers `minimal_polytope` and `split` identically with the `exact` and
 // `filtered` kernels (vertex counts and f-vectors of every piece and part, or
 // the same error). Driven through the query library's answer_line, the

@@ -1,4 +1,4 @@
-// The interval filter of the from-point query (visibility/region_filter.hpp)
+// The interval filter of the from-point query (visibility/region/region_filter.hpp)
 // against the kernel's own descent (RegionQuery with canonical output, which
 // never runs the filter): the same visible pieces, with the same vertices up
 // to rounding, on random scenes, on meshes whose triangles share edges (one
@@ -12,9 +12,9 @@
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/build.hpp"
-#include "nvis/visibility/region.hpp"
-#include "test_visibility_scenes.hpp"
+#include "nvis/testing/visibility_scenes.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/tree/build.hpp"
 
 using namespace nvis;
 using vis_test::Pts;

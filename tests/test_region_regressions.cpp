@@ -3,9 +3,9 @@
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/build.hpp"
-#include "nvis/visibility/face_chart.hpp"
-#include "nvis/visibility/region.hpp"
+#include "nvis/visibility/region/face_chart.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/tree/build.hpp"
 
 using namespace nvis;
 

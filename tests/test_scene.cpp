@@ -1,20 +1,22 @@
 // Scene files: the bundled scenes load, each bad-file rule is reported with
 // the file and element, and faces are kept, triangulated or dropped as the
 // exact layers need (convex and exactly planar, or triangles).
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
 
-#include "nvis/scene/hash.hpp"
-#include "nvis/scene/load.hpp"
+#include "nvis/geometry/face.hpp"
+#include "nvis/kernels/kernels.hpp"
+#include "shadows/scene/hash.hpp"
+#include "shadows/scene/load.hpp"
 
 namespace fs = std::filesystem;
 using namespace nvis::scene;
@@ -115,19 +117,22 @@ TEST_CASE("bad scene files are errors naming the file and the element") {
                    R"([{"vertices": [[0, 2, 0], [1, 2, 0], [1, 2.5, 1], [0, 2, 1]], "radiance": 1}])"),
         "scene.light_planar", "lights[0]");
   check("flatlight.json",
-        scene_json(R"([{"file": "quad.obj"}])", R"([{"vertices": [[0, 2, 0], [1, 2, 0], [2, 2, 0]], "radiance": 1}])"),
+        scene_json(R"([{"file": "quad.obj"}])",
+                   R"([{"vertices": [[0, 2, 0], [1, 2, 0], [2, 2, 0]], "radiance": 1}])"),
         "scene.light_degenerate", "lights[0]");
   check("empty.json", scene_json("[]"), "scene.empty", "empty.json");
   t.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
   check("flatmesh.json", scene_json(R"([{"file": "flat.obj"}])"), "scene.empty", "no polygons");
   check("nolight.json", scene_json(R"([{"file": "quad.obj"}])", "[]"), "scene.no_light", "lights");
   check("syntax.json", "{\"meshes\": [\n  {\"file\": \"quad.obj\",}\n]}", "scene.json", "line 2");
-  check("field.json", R"({"meshes": [{"file": "quad.obj"}], "lights": [)" + kLight + R"(], "camera": {"target": [0,0,0]}})",
+  check("field.json",
+        R"({"meshes": [{"file": "quad.obj"}], "lights": [)" + kLight + R"(], "camera": {"target": [0,0,0]}})",
         "scene.field", "camera: missing field 'eye'");
   check("albedo.json", scene_json(R"([{"file": "quad.obj", "albedo": [0.5, 2, 0.5]}])"), "scene.field",
         "meshes[0].albedo");
   check("matrix.json",
-        scene_json(R"([{"file": "quad.obj", "transform": {"matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,1,0,1]]}}])"),
+        scene_json(
+            R"([{"file": "quad.obj", "transform": {"matrix": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,1,0,1]]}}])"),
         "scene.field", "meshes[0].transform.matrix");
   t.write("index.obj", "v 0 0 0\nv 1 0 0\nv 1 0 1\nf 1 2 7\n");
   check("index.json", scene_json(R"([{"file": "index.obj"}])"), "scene.face_index", "index.obj");
@@ -135,7 +140,51 @@ TEST_CASE("bad scene files are errors naming the file and the element") {
   check("off.json", scene_json(R"([{"file": "bad.off"}])"), "scene.mesh_read", "bad.off");
   t.write("m.stl", "solid x\nendsolid x\n");
   check("format.json", scene_json(R"([{"file": "m.stl"}])"), "scene.mesh_format", "m.stl");
+  t.write("short.obj", "v 0 0 0\nv 1 0 0\nv 1 0 1\nf 1 2 3\nf 1 2\n");
+  check("short.json", scene_json(R"([{"file": "short.obj"}])"), "scene.face_short", "short.obj:5");
+  t.write("big.obj", "v 0 0 0\nv 1e10 0 0\nv 1e10 0 1e10\nf 1 2 3\n");
+  check("overflow.json", scene_json(R"([{"file": "big.obj", "transform": {"scale": 1e300}}])"),
+        "scene.transform_finite", "meshes[0].transform");
   CHECK(load_error((t.dir / "absent.json").string()).first == "scene.file_missing");
+}
+
+TEST_CASE(
+    "a convex face longer than make_face accepts is read whole and split into convex pieces of its area") {
+  // make_face<K, 3> refuses more than max_face_points(3) points; the loader
+  // splits before that bound, and every piece is a face make_face accepts.
+  STATIC_REQUIRE(max_face_vertices >= 3);
+  REQUIRE(max_face_vertices <= nvis::detail::max_face_points(3));
+  const int k = 600;
+  std::string obj;
+  Polygon p;
+  for (int i = 0; i < k; ++i) {
+    const double a = 2 * std::numbers::pi * i / k;
+    p.push_back({std::round(1e9 * std::cos(a)), 0.0, std::round(1e9 * std::sin(a))});
+    obj += "v " + std::to_string(p.back()[0]) + " 0 " + std::to_string(p.back()[2]) + "\n";
+  }
+  REQUIRE(is_strictly_convex(p));
+  obj += "f";
+  for (int i = k; i >= 1; --i) obj += " " + std::to_string(i);  // facing +y
+  // A triangle after it: tinyobjloader keeps a face's size in a byte, and
+  // read as 600 mod 256 vertices the long face would shift every later one.
+  obj += "\nf 1 2 3\n";
+  Scene s = load_faces(obj, "long");
+  CHECK(s.stats.long_faces == 1);
+  REQUIRE(s.faces.size() == 1 + (k - 2 + max_face_vertices - 3) / (max_face_vertices - 2));
+  CHECK(s.faces.back().vertices == Polygon{p[0], p[1], p[2]});
+  s.faces.pop_back();
+  double sum = 0;
+  for (const auto& f : s.faces) {
+    CHECK(f.vertices.size() <= max_face_vertices);
+    CHECK(is_strictly_convex(f.vertices));
+    std::vector<nvis::Point<3>> pts;
+    for (const auto& v : f.vertices) pts.push_back({v[0], v[1], v[2]});
+    CHECK_NOTHROW(nvis::make_face<nvis::Filtered, 3>(pts));
+    sum += area(f.vertices);
+  }
+  // The pieces tile the polygon: the shoelace area of the whole, exactly
+  // representable corners, agrees to rounding.
+  CHECK(std::abs(sum - area(p)) <= 1e-12 * area(p));
 }
 
 TEST_CASE("faces: convex planar kept, non-convex and non-planar triangulated, degenerate dropped") {
@@ -165,10 +214,12 @@ TEST_CASE("transforms: translate, rotate, scale equal the matrix they stand for"
   TempDir t("transform");
   t.write("quad.obj", kQuadObj);
   const auto first_vertex = [&](const std::string& transform) {
-    const Scene s = load_scene(t.write("s.json", scene_json(R"([{"file": "quad.obj", "transform": )" + transform + "}]")));
+    const Scene s = load_scene(
+        t.write("s.json", scene_json(R"([{"file": "quad.obj", "transform": )" + transform + "}]")));
     return s.faces[0].vertices[2];  // (1, 0, 1) before the transform
   };
-  const Vec3 a = first_vertex(R"({"scale": 2, "rotate": {"axis": [0, 1, 0], "degrees": 90}, "translate": [10, 0, 0]})");
+  const Vec3 a =
+      first_vertex(R"({"scale": 2, "rotate": {"axis": [0, 1, 0], "degrees": 90}, "translate": [10, 0, 0]})");
   // scale -> (2, 0, 2); rotating +90 degrees about y maps (x, z) to (z, -x) -> (2, 0, -2); then +10 in x.
   CHECK(a[0] == Approx(12));
   CHECK(a[1] == Approx(0).margin(1e-12));
@@ -189,9 +240,11 @@ TEST_CASE("exact convexity: regular polygons are convex in either winding; swapp
     RC_ASSERT(is_planar(p));
     RC_ASSERT(is_strictly_convex(without_collinear(p)));
     RC_ASSERT(is_strictly_convex(Polygon(p.rbegin(), p.rend())));
-    const auto i = std::size_t(*rc::gen::inRange(0, k)), j = (i + 1 + std::size_t(*rc::gen::inRange(0, k - 2))) % std::size_t(k);
+    const auto i = std::size_t(*rc::gen::inRange(0, k)),
+               j = (i + 1 + std::size_t(*rc::gen::inRange(0, k - 2))) % std::size_t(k);
     std::swap(p[i], p[j]);
-    if (std::abs(int(i) - int(j)) != 1 && std::abs(int(i) - int(j)) != k - 1) RC_ASSERT(!is_strictly_convex(p));
+    if (std::abs(int(i) - int(j)) != 1 && std::abs(int(i) - int(j)) != k - 1)
+      RC_ASSERT(!is_strictly_convex(p));
   });
 }
 

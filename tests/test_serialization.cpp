@@ -1,16 +1,16 @@
-// Serialization of a built visibility structure (issue 5, section 1): a
+// Serialization of a built visibility structure: a
 // round trip keeps the tree and the answers; a damaged, truncated, foreign,
 // other-version or other-dimension file is a clear error.
 #include <catch2/catch.hpp>
 #include <cstdio>
 
-#include "error_rule.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/region.hpp"
-#include "nvis/visibility/serialize.hpp"
+#include "nvis/testing/error_rule.hpp"
+#include "nvis/testing/visibility_scenes.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/tree/serialize.hpp"
 #include "nvis/visibility/visibility.hpp"
-#include "test_visibility_scenes.hpp"
 
 using namespace nvis;
 using vis_test::Pts;

@@ -2,21 +2,21 @@
 // numerical integration (lights partly below the receiver's horizon
 // included), the stratified sampler converging to it, shadows, and the
 // image files and metrics.
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
 #include "nvis/kernels/error.hpp"
-#include "nvis/scene/irradiance.hpp"
-#include "nvis/scene/light_visibility.hpp"
 #include "shadows/image.hpp"
 #include "shadows/render.hpp"
+#include "shadows/scene/irradiance.hpp"
+#include "shadows/scene/light_visibility.hpp"
 
 using namespace nvis::scene;
 using nvis::shadows::Image;
@@ -77,7 +77,9 @@ Scene tiny(double blocker_half_width) {
   return s;
 }
 
-SurfaceHit floor_point(double x, double z) { return {0, {x, 0, z}, {0, 1, 0}}; }
+SurfaceHit floor_point(double x, double z) {
+  return {0, {x, 0, z}, {0, 1, 0}};
+}
 
 }  // namespace
 
@@ -142,7 +144,8 @@ TEST_CASE("a light partly below the receiver's plane: clip, formula and quadratu
   REQUIRE(upper.size() == 4);
   for (const auto& p : upper) CHECK(p[1] >= 0);
   const double exact = projected_solid_angle(x, n, light);
-  CHECK(exact == Approx(projected_solid_angle_unclipped(x, n, {{-0.5, 0, 1}, {0.5, 0, 1}, {0.5, 0.5, 1}, {-0.5, 0.5, 1}})));
+  CHECK(exact == Approx(projected_solid_angle_unclipped(
+                     x, n, {{-0.5, 0, 1}, {0.5, 0, 1}, {0.5, 0.5, 1}, {-0.5, 0.5, 1}})));
   CHECK(exact == Approx(integrate(x, n, light, 400)).epsilon(1e-3));
 }
 
@@ -219,8 +222,8 @@ TEST_CASE("images: PNG and PFM round trips, RMSE and PSNR") {
   REQUIRE(b.height == 5);
   for (std::size_t i = 0; i < a.pixels.size(); ++i)
     for (int c = 0; c < 3; ++c)
-      CHECK(std::abs(nvis::shadows::srgb_encode(a.pixels[i][c]) - nvis::shadows::srgb_encode(b.pixels[i][c])) <=
-            0.5 / 255 + 1e-9);
+      CHECK(std::abs(nvis::shadows::srgb_encode(a.pixels[i][c]) -
+                     nvis::shadows::srgb_encode(b.pixels[i][c])) <= 0.5 / 255 + 1e-9);
   nvis::shadows::write_pfm((dir / "a.pfm").string(), a);
   CHECK(nvis::shadows::rmse(nvis::shadows::read_pfm((dir / "a.pfm").string()), a) == 0.0);
   CHECK_THROWS_AS(nvis::shadows::read_pfm((dir / "a.png").string()), nvis::Error);

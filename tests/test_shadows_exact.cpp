@@ -12,10 +12,10 @@
 #include <fstream>
 
 #include "nvis/kernels/error.hpp"
-#include "nvis/scene/irradiance.hpp"
 #include "shadows/exact_method.hpp"
 #include "shadows/occluder_index.hpp"
 #include "shadows/render.hpp"
+#include "shadows/scene/irradiance.hpp"
 
 using namespace nvis::scene;
 using nvis::shadows::ExactOptions;

@@ -1,4 +1,4 @@
-// The visibility structure and the visibility query (issue 5, sections 1-2):
+// The visibility structure and the visibility query:
 // hand-built scenes with known answers in every n, witnesses checked
 // exactly, and random segments judged independently against the leaves.
 #include <catch2/catch.hpp>
@@ -7,10 +7,10 @@
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/locate.hpp"
-#include "nvis/visibility/region.hpp"
+#include "nvis/testing/visibility_scenes.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/tree/locate.hpp"
 #include "nvis/visibility/visibility.hpp"
-#include "test_visibility_scenes.hpp"
 
 using namespace nvis;
 using vis_test::Pts;

@@ -1,7 +1,7 @@
 // Hidden polygon-to-polygon queries, the case the Haumont-Makinen-Nirenstein
 // anchor times separately (6.6 ms hidden against 4.3 ms visible): walls of
 // many triangles between A and B whose answers are known by construction
-// (tests/generators/walls.hpp). A tiled wall whose tiles share edges, a
+// (testing/include/nvis/testing/walls.hpp). A tiled wall whose tiles share edges, a
 // staggered one whose tiles overlap at different depths, and a wall of windows
 // with wide plates behind them (the plates touch or overlap one another, so
 // the tree must fuse a holed wall with a layer behind it); the same windows
@@ -15,11 +15,11 @@
 #include <utility>
 #include <vector>
 
-#include "generators/walls.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/visibility_scenes.hpp"
+#include "nvis/testing/walls.hpp"
 #include "nvis/visibility/visibility.hpp"
-#include "test_visibility_scenes.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
-// Hand-built visibility scenes with known answers in every n = 2..5 (issue 5,
-// section 3): a ring of box occluders leaving a hole (partial, and none once
+// Hand-built visibility scenes with known answers in every n = 2..5: a ring
+// of box occluders leaving a hole (partial, and none once
 // the hole is plugged by a box sharing all its inner boundaries), occluders
 // exactly touching the shaft's boundary from outside (full) or from inside
 // (partial), and an occluder exactly filling the shaft's cross-section
@@ -10,9 +10,9 @@
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/locate.hpp"
+#include "nvis/testing/visibility_scenes.hpp"
+#include "nvis/visibility/tree/locate.hpp"
 #include "nvis/visibility/visibility.hpp"
-#include "test_visibility_scenes.hpp"
 
 using namespace nvis;
 using vis_test::box;

@@ -8,10 +8,10 @@
 #include <string>
 #include <utility>
 
-#include "generators/inputs.hpp"
-#include "judged_scene.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/inputs.hpp"
+#include "nvis/testing/judged_scene.hpp"
 #include "nvis/visibility/visibility.hpp"
 
 using namespace nvis;

@@ -1,4 +1,4 @@
-// visible_region (issue 5, section 2): the part of A seen from a point p of
+// visible_region: the part of A seen from a point p of
 // B. Its fraction must agree with a Monte-Carlo estimate from exact
 // point-to-point segment tests within sampling error, in n = 2..5; Filtered
 // and Exact print the same answer.
@@ -8,9 +8,9 @@
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/visibility/build.hpp"
-#include "nvis/visibility/region.hpp"
-#include "test_visibility_scenes.hpp"
+#include "nvis/testing/visibility_scenes.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/tree/build.hpp"
 
 using namespace nvis;
 using vis_test::Pts;

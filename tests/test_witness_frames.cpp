@@ -6,14 +6,14 @@
 // and for a sliver the signs of the Pluecker form (grassmann.hpp), decide
 // them: with every build option, Filtered printing Exact's answer and
 // witnesses, and each witness passing the exact judge of
-// nvis_fuzz/judge_witness.hpp, which knows nothing of the line space.
+// judge_witness.hpp, which knows nothing of the line space.
 #include <catch2/catch.hpp>
 #include <string>
 #include <vector>
 
-#include "judged_scene.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/judged_scene.hpp"
 #include "nvis/visibility/visibility.hpp"
 
 using namespace nvis;

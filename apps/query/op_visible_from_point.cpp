@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "nvis/instances.hpp"
-#include "nvis/visibility/build.hpp"
-#include "nvis/visibility/region.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/tree/build.hpp"
 #include "query/dispatch.hpp"
 #include "query/op.hpp"
 #include "query/read.hpp"

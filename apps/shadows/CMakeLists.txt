@@ -13,6 +13,16 @@ target_link_libraries(nvis_shadows PUBLIC nvis::nvis embree TBB::tbb tinyobjload
                                           nlohmann_json::nlohmann_json PRIVATE nvis_instances)
 nvis_warnings(nvis_shadows)
 
+# The builder's identity, regenerated at every build (the file changes only
+# with the commit), for the cache files the exact method writes.
+set(NVIS_BUILD_ID_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/shadows/build_id.hpp)
+add_custom_target(nvis_build_id
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${NVIS_BUILD_ID_HEADER}
+                          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/build_id.cmake
+                  BYPRODUCTS ${NVIS_BUILD_ID_HEADER})
+add_dependencies(nvis_shadows nvis_build_id)
+target_include_directories(nvis_shadows PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
 target_sources(nvis_cli PRIVATE command.cpp)
 target_link_libraries(nvis_cli PRIVATE nvis_shadows)
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "nvis/scene/scene.hpp"
+#include "shadows/scene/scene.hpp"
 
 namespace nvis::shadows {
 

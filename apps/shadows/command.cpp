@@ -1,7 +1,9 @@
 #include "shadows/command.hpp"
 
+#include <exception>
 #include <iostream>
 #include <memory>
+#include <new>
 
 #include "nvis/kernels/error.hpp"
 #include "shadows/run.hpp"
@@ -54,7 +56,18 @@ void add_shadows_command(CLI::App& app) {
     try {
       const int status = shadows::run_shadows(*o);
       if (status != 0) throw CLI::RuntimeError(status);
+    } catch (const CLI::Error&) {
+      throw;
     } catch (const Error& e) {
+      std::cerr << "nvis shadows: " << e.what() << "\n";
+      throw CLI::RuntimeError(1);
+    } catch (const std::bad_alloc&) {
+      std::cerr
+          << "nvis shadows: out of memory (try a smaller scene, --precompute visible or fewer --threads)\n";
+      throw CLI::RuntimeError(1);
+    } catch (const std::exception& e) {
+      // A file system error (creating the output folder, renaming an
+      // image) or any other: a message and a failed exit, not terminate.
       std::cerr << "nvis shadows: " << e.what() << "\n";
       throw CLI::RuntimeError(1);
     }

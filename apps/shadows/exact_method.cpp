@@ -1,50 +1,47 @@
 #include "shadows/exact_method.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
 #include <chrono>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
-#include <thread>
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/error.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/scene/hash.hpp"
 #include "shadows/exact_visibility.hpp"
 #include "shadows/progress.hpp"
 #include "shadows/ray_scene.hpp"
+#include "shadows/scene/hash.hpp"
+#include "shadows/threads.hpp"
 
 namespace nvis::shadows {
 
 namespace {
 
-// job(i) for every pair on `threads` threads, taking pairs one at a time
-// from a shared counter (their costs differ by orders of magnitude), with a
-// progress bar. The first error stops the others and is rethrown.
+// job(i) for every pair on `threads` threads. Pairs are handed out one at
+// a time (grain 1, simple partitioner): their costs differ by orders of
+// magnitude, so chunks would leave threads idle. TBB cancels the other
+// jobs at the first exception and rethrows it here.
 template <class Job>
 void for_each_pair(std::size_t count, int threads, const char* label, Job job) {
   Progress progress(label, count, "pairs");
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  const auto work = [&] {
-    for (std::size_t i; !failed && (i = next++) < count;) {
-      try {
-        job(i);
-      } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!failed.exchange(true)) error = std::current_exception();
-      }
-      progress.advance();
-    }
-  };
-  const int t = threads > 0 ? threads : std::max(1, int(std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (int k = 0; k < t; ++k) pool.emplace_back(work);
-  for (auto& th : pool) th.join();
+  tbb::task_arena arena(thread_count(threads));
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, count, 1),
+        [&](const tbb::blocked_range<std::size_t>& r) {
+          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            job(i);
+            progress.advance();
+          }
+        },
+        tbb::simple_partitioner());
+  });
   progress.finish();
-  if (error) std::rethrow_exception(error);
 }
 
 template <class K>

@@ -1,5 +1,5 @@
 #pragma once
-// The plug for the exact method (issue 5's line-space visibility): build
+// The plug for the exact method (line-space visibility, Sect. 5): build
 // whatever the method needs for a scene, and return it as a
 // LightVisibility. exact_method.cpp holds the implementation
 // (exact_visibility.hpp: one line-space structure per light/receiver pair).
@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "nvis/scene/light_visibility.hpp"
-#include "nvis/scene/scene.hpp"
 #include "shadows/exact_counts.hpp"
 #include "shadows/render.hpp"
+#include "shadows/scene/light_visibility.hpp"
+#include "shadows/scene/scene.hpp"
 
 namespace nvis::shadows {
 

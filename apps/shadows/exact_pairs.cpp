@@ -1,6 +1,6 @@
 #include "shadows/exact_pairs.hpp"
 
-#include "nvis/scene/polygon.hpp"
+#include "shadows/scene/polygon.hpp"
 #include "shadows/shaft_planes.hpp"
 
 namespace nvis::shadows {

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "nvis/scene/scene.hpp"
 #include "shadows/occluder_index.hpp"
+#include "shadows/scene/scene.hpp"
 
 namespace nvis::shadows {
 

@@ -4,7 +4,7 @@
 // non-empty shaft, made on first use (std::call_once per pair), or ahead by
 // build(), or adopted from a cache file. With precompute = all each
 // structure is the whole tree; with precompute = visible it is a lazy tree
-// (visibility/lazy.hpp) that expand() grows along the lines from the
+// (visibility/tree/lazy.hpp) that expand() grows along the lines from the
 // points the camera's pixels see, so the render's walks find every leaf
 // they reach built. visible_parts() answers with the pair's RegionQuery:
 // the visible convex pieces of the light from x.
@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "nvis/visibility/build.hpp"
-#include "nvis/visibility/collapse.hpp"
-#include "nvis/visibility/lazy.hpp"
-#include "nvis/visibility/region.hpp"
-#include "nvis/visibility/serialize.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/tree/build.hpp"
+#include "nvis/visibility/tree/collapse.hpp"
+#include "nvis/visibility/tree/lazy.hpp"
+#include "nvis/visibility/tree/serialize.hpp"
 #include "shadows/exact_cache.hpp"
 #include "shadows/exact_counts.hpp"
 #include "shadows/exact_pairs.hpp"

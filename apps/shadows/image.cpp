@@ -27,17 +27,25 @@ void check_same_size(const Image& a, const Image& b) {
                                   std::to_string(b.height));
 }
 
-double luminance(const Rgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+double luminance(const Rgb& c) {
+  return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+}
 
 // Writes with `write(temporary)` then renames over `file`.
 template <class Write>
 void write_atomically(const std::string& file, Write write) {
   const std::string tmp = file + ".part";
+  std::error_code ignored;
   if (!write(tmp)) {
-    std::filesystem::remove(tmp);
+    std::filesystem::remove(tmp, ignored);
     throw Error("image.write", file + ": cannot write the image");
   }
-  std::filesystem::rename(tmp, file);
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ignored);
+    throw Error("image.write", file + ": cannot replace the image (" + ec.message() + ")");
+  }
 }
 
 }  // namespace
@@ -73,7 +81,9 @@ double srgb_encode(double x) {
   return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055;
 }
 
-double srgb_decode(double y) { return y <= 0.04045 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4); }
+double srgb_decode(double y) {
+  return y <= 0.04045 ? y / 12.92 : std::pow((y + 0.055) / 1.055, 2.4);
+}
 
 std::vector<unsigned char> to_srgb8(const Image& image, double exposure) {
   std::vector<unsigned char> out(image.pixels.size() * 3);

@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "nvis/scene/polygon.hpp"
-#include "nvis/scene/vec3.hpp"
+#include "shadows/scene/polygon.hpp"
+#include "shadows/scene/vec3.hpp"
 
 namespace nvis::shadows {
 

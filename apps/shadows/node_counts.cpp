@@ -12,10 +12,10 @@
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
-#include "nvis/scene/load.hpp"
-#include "nvis/visibility/build.hpp"
+#include "nvis/visibility/tree/build.hpp"
 #include "shadows/exact_pairs.hpp"
 #include "shadows/occluder_index.hpp"
+#include "shadows/scene/load.hpp"
 
 namespace {
 

@@ -1,13 +1,13 @@
 #pragma once
 // A bounding-volume hierarchy over the scene's faces, so the occluders of a
 // (light, receiver) pair are found from the shaft's bounding box without
-// testing every polygon (issue 6, section 2). Boxes are closed and compared
+// testing every polygon. Boxes are closed and compared
 // exactly: a face whose box touches the query box is returned, and the
 // visibility layer's exact culling (blocker.hpp) decides what it blocks.
 #include <cstdint>
 #include <vector>
 
-#include "nvis/scene/scene.hpp"
+#include "shadows/scene/scene.hpp"
 
 namespace nvis::shadows {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "nvis/kernels/error.hpp"
-#include "nvis/scene/polygon.hpp"
+#include "shadows/scene/polygon.hpp"
 
 namespace nvis::shadows {
 
@@ -16,7 +16,9 @@ namespace {
 
 void check_device(RTCDevice device, const char* what) {
   const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE) throw Error("embree", std::string("Embree failed to ") + what + " (error " + std::to_string(int(e)) + ")");
+  if (e != RTC_ERROR_NONE)
+    throw Error("embree",
+                std::string("Embree failed to ") + what + " (error " + std::to_string(int(e)) + ")");
 }
 
 // The point of the convex face p nearest to x (x in p's plane): x itself
@@ -52,10 +54,10 @@ RayScene::RayScene(const scene::Scene& scene) : scene_(scene) {
     triangles += f.vertices.size() - 2;
   }
   RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(
-      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), corners));
-  auto* t = static_cast<unsigned*>(
-      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles));
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), corners));
+  auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                           3 * sizeof(unsigned), triangles));
   check_device(device_, "allocate the geometry");
   double extent = 0;
   unsigned base = 0;

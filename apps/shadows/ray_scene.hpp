@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "nvis/scene/scene.hpp"
+#include "shadows/scene/scene.hpp"
 
 namespace nvis::shadows {
 
@@ -41,8 +41,8 @@ class RayScene {
   const scene::Scene& scene_;
   RTCDevice device_ = nullptr;
   RTCScene rtc_ = nullptr;
-  std::vector<std::int32_t> triangle_face_;     // Embree primID -> face
-  std::vector<scene::Vec3> face_normal_;        // unit, from the face's winding
+  std::vector<std::int32_t> triangle_face_;  // Embree primID -> face
+  std::vector<scene::Vec3> face_normal_;     // unit, from the face's winding
   double offset_ = 0;
 };
 

@@ -9,20 +9,16 @@
 #include <numbers>
 #include <thread>
 
-#include "nvis/scene/irradiance.hpp"
 #include "shadows/camera.hpp"
 #include "shadows/progress.hpp"
+#include "shadows/scene/irradiance.hpp"
+#include "shadows/threads.hpp"
 
 namespace nvis::shadows {
 
 using scene::Vec3;
 
 namespace {
-
-int thread_count(int requested) {
-  if (requested > 0) return requested;
-  return std::max(1, int(std::thread::hardware_concurrency()));
-}
 
 // Runs row(y) for every row on the requested number of threads.
 template <class Row>

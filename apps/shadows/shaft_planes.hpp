@@ -15,7 +15,7 @@
 #include <array>
 #include <vector>
 
-#include "nvis/scene/polygon.hpp"
+#include "shadows/scene/polygon.hpp"
 
 namespace nvis::shadows {
 

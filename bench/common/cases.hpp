@@ -6,10 +6,10 @@
 #include <cstddef>
 #include <vector>
 
-#include "generators/inputs.hpp"
 #include "nvis/geometry/face.hpp"
 #include "nvis/geometry/flat.hpp"
 #include "nvis/kernels/exact.hpp"
+#include "nvis/testing/inputs.hpp"
 
 namespace nvis::bench {
 
@@ -17,7 +17,8 @@ namespace nvis::bench {
 inline constexpr std::size_t num_cases = 1024;
 
 inline gen::Rng case_rng(std::size_t n, gen::InputClass c, std::size_t salt) {
-  return gen::Rng(gen::env_u64("NVIS_SEED", 1) * 1000003u + n * 101u + static_cast<std::size_t>(c) * 7u + salt);
+  return gen::Rng(gen::env_u64("NVIS_SEED", 1) * 1000003u + n * 101u + static_cast<std::size_t>(c) * 7u +
+                  salt);
 }
 
 // side(p ^ q, F): p, q and the flat's n-1 points are the n+1 rows.

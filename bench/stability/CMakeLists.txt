@@ -1,4 +1,4 @@
-# nvis-stability: the stability sweep of issue 4 (docs/stability.csv);
+# nvis-stability: the stability sweep (docs/stability.csv);
 # nvis-bit-growth: bit length of exact vertices along split chains
 # (docs/bit-growth.csv). Both write CSV; scripts/charts.sh draws them.
 foreach(prog IN ITEMS stability bit_growth)
@@ -9,7 +9,7 @@ foreach(prog IN ITEMS stability bit_growth)
   endif()
   string(REPLACE "_" "-" target nvis-${prog})
   add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE nvis::nvis)
-  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/bench ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${target} PRIVATE nvis::nvis nvis_testing)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/bench)
   nvis_warnings(${target})
 endforeach()

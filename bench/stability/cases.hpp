@@ -13,37 +13,19 @@
 #include <cstddef>
 #include <vector>
 
-#include "generators/inputs.hpp"
 #include "nvis/geometry/face.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/face_pair.hpp"
+#include "nvis/testing/inputs.hpp"
 
 namespace nvis::stab {
 
-template <std::size_t n>
-Point<n> nudged(gen::Rng& rng, Point<n> p, double eps) {
-  for (auto& x : p) x += gen::uniform(rng, -eps, eps) * std::fmax(1.0, std::fabs(x));
-  return p;
-}
-
-// sum w_i p_i with random weights summing to 1 (affine when `affine`, so
-// some may be negative; convex otherwise).
-template <std::size_t n>
-Point<n> combination(gen::Rng& rng, const std::vector<Point<n>>& pts, bool affine) {
-  std::vector<double> w(pts.size());
-  double s = 0;
-  for (auto& x : w) s += (x = affine ? gen::uniform(rng, -1, 2) : gen::uniform(rng, 0, 1));
-  Point<n> out{};
-  for (std::size_t j = 0; j < pts.size(); ++j)
-    for (std::size_t i = 0; i < n; ++i) out[i] += w[j] / s * pts[j][i];
-  return out;
-}
+using gen::combination;
+using gen::random_simplex;
 
 template <std::size_t n>
-std::vector<Point<n>> random_simplex(gen::Rng& rng) {
-  std::vector<Point<n>> out;
-  for (std::size_t i = 0; i < n; ++i) out.push_back(gen::random_point<n>(rng));
-  return out;
+Point<n> nudged(gen::Rng& rng, const Point<n>& p, double eps) {
+  return gen::nudge<n>(rng, p, eps);
 }
 
 template <std::size_t n>
@@ -60,10 +42,7 @@ SideCase<n> side_case(gen::Rng& rng, double eps) {
 }
 
 template <std::size_t n>
-struct StabsCase {
-  std::vector<Point<n>> face;
-  Point<n> p, q;
-};
+using StabsCase = gen::StabCase<n>;
 
 template <std::size_t n>
 StabsCase<n> stabs_case(gen::Rng& rng, double eps) {

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "nvis/polytope/nonminimal_polytope.hpp"
-#include "nvis/polytope/validate.hpp"
+#include "nvis/testing/nonminimal_polytope.hpp"
+#include "nvis/testing/validate.hpp"
 #include "stability/polytope_inputs.hpp"
 
 namespace nvis::stab {

@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "generators/inputs.hpp"
 #include "nvis/geometry/face.hpp"
 #include "nvis/geometry/line_space.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
 #include "nvis/polytope/split.hpp"
+#include "nvis/testing/inputs.hpp"
 
 namespace nvis::bench {
 

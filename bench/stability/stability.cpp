@@ -1,4 +1,4 @@
-// The stability sweep (issue 4, Sect. 2): for each kernel (Double,
+// The stability sweep: for each kernel (Double,
 // Mpfr<106>, Mpfr<212>, Filtered, Exact), each n = 2..5 and each degeneracy
 // scale 2^-k, the rate of wrong answers against Exact and the time per
 // operation, for: side signs, stabs, the minimal-polytope classification

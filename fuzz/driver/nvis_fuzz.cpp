@@ -5,6 +5,7 @@
 // prints the seed, how often each check ran and Double's disagreements by
 // kind, and exits non-zero on any Filtered/Exact disagreement, after printing
 // each failing input (hexadecimal floats, replayable).
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,47 +26,32 @@ struct Options {
   std::vector<std::size_t> dims{2, 3, 4, 5};
 };
 
-[[noreturn]] void usage() {
-  std::fprintf(stderr,
-               "usage: nvis-fuzz [--seed S] [--cases N] [--dim 2|3|4|5|all] [--max-seconds T] [--case C] "
-               "[--trace on]\n"
-               "                 [--double-polytopes on] [--visibility on|only]\n");
-  std::exit(2);
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) usage();
-    const std::string v = argv[++i];
-    try {
-      if (a == "--seed")
-        o.seed = std::stoull(v);
-      else if (a == "--cases")
-        o.cases = std::stoull(v);
-      else if (a == "--max-seconds")
-        o.max_seconds = std::stod(v);
-      else if (a == "--case")
-        o.only_case = std::stoll(v);
-      else if (a == "--trace")
-        o.trace = v == "on";
-      else if (a == "--double-polytopes" && v == "on")
-        o.families |= nvis::fuzz::kDoublePolytopes;
-      else if (a == "--visibility" && v == "on")
-        o.families |= nvis::fuzz::kVisibility;
-      else if (a == "--visibility" && v == "only")
-        o.families = nvis::fuzz::kVisibility;
-      else if (a == "--dim" && v == "all")
-        o.dims = {2, 3, 4, 5};
-      else if (a == "--dim" && v.size() == 1 && v[0] >= '2' && v[0] <= '5')
-        o.dims = {std::size_t(v[0] - '0')};
-      else
-        usage();
-    } catch (const std::exception&) {
-      usage();
-    }
+  CLI::App app{"nvis-fuzz: the seeded fuzz driver (docs/fuzzing.md)"};
+  std::string dim = "all", trace = "off", double_polytopes = "off", visibility = "off";
+  app.add_option("--seed", o.seed, "the run's seed");
+  app.add_option("--cases", o.cases, "seeded cases per dimension");
+  app.add_option("--dim", dim, "2, 3, 4, 5 or all")->check(CLI::IsMember({"2", "3", "4", "5", "all"}));
+  app.add_option("--max-seconds", o.max_seconds, "time budget over all dimensions (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--case", o.only_case, "run only this case (to replay a failure)");
+  app.add_option("--trace", trace, "on: name each case on stderr before it runs")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--double-polytopes", double_polytopes, "on: Double's polytopes too")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--visibility", visibility, "on: the visibility family too; only: it alone")
+      ->check(CLI::IsMember({"on", "off", "only"}));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::exit(app.exit(e) == 0 ? 0 : 2);
   }
+  if (dim != "all") o.dims = {std::size_t(dim[0] - '0')};
+  o.trace = trace == "on";
+  if (double_polytopes == "on") o.families |= nvis::fuzz::kDoublePolytopes;
+  if (visibility == "on") o.families |= nvis::fuzz::kVisibility;
+  if (visibility == "only") o.families = nvis::fuzz::kVisibility;
   return o;
 }
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "nvis/polytope/minimal_polytope.hpp"
-#include "nvis/polytope/validate.hpp"
+#include "nvis/testing/validate.hpp"
 #include "nvis_fuzz/canonical.hpp"
 #include "nvis_fuzz/check_faces.hpp"
 #include "nvis_fuzz/check_stabs.hpp"
@@ -71,7 +71,8 @@ bool same_shape(const MinimalPolytope<Exact, n>& e, const MinimalPolytope<Double
   const auto dc = d.polytopes();
   if (e.configuration != d.configuration || ec.size() != dc.size()) return false;
   for (std::size_t i = 0; i < ec.size(); ++i)
-    if (ec[i].num_vertices() != dc[i].num_vertices() || ec[i].num_facets() != dc[i].num_facets()) return false;
+    if (ec[i].num_vertices() != dc[i].num_vertices() || ec[i].num_facets() != dc[i].num_facets())
+      return false;
   return true;
 }
 
@@ -83,8 +84,10 @@ void validate_cones(Report& rep, const std::string& check, const MinimalPolytope
   for (std::size_t i = 0; i < ec.size(); ++i) {
     const bool lattice = lattice_is_cheap(ec[i]);
     const auto re = validate(ec[i], lattice), rf = validate(fc[i], lattice);
-    if (!re.ok()) rep.fail(check, "exact cone " + std::to_string(i) + " invalid (" + re.problems[0] + ") on " + desc);
-    if (!rf.ok()) rep.fail(check, "filtered cone " + std::to_string(i) + " invalid (" + rf.problems[0] + ") on " + desc);
+    if (!re.ok())
+      rep.fail(check, "exact cone " + std::to_string(i) + " invalid (" + re.problems[0] + ") on " + desc);
+    if (!rf.ok())
+      rep.fail(check, "filtered cone " + std::to_string(i) + " invalid (" + rf.problems[0] + ") on " + desc);
     if (re.f_vector != rf.f_vector) rep.fail(check, "f-vectors differ on " + desc);
     if (lattice) rep.ran(named<n>("f_vector"));
   }
@@ -114,14 +117,16 @@ void check_property1(Source& src, Report& rep, const Pool<n>& pool, const FaceIn
     if (p == q) continue;
     rep.ran(check);
     if (!in_some_cone<n>(cones, p, q))
-      rep.fail(check, "the line " + hex(p) + hex(q) + " from A to B is in no cone, for " + describe_pair<n>(ia, ib));
+      rep.fail(check,
+               "the line " + hex(p) + hex(q) + " from A to B is in no cone, for " + describe_pair<n>(ia, ib));
   }
 }
 
 template <std::size_t n>
-void check_minimal_polytope(Source& src, Report& rep, const Pool<n>& pool, std::optional<MinimalPolytope<Exact, n>>& e_out,
-                            std::optional<MinimalPolytope<Filtered, n>>& f_out, std::optional<MinimalPolytope<Double, n>>& d_out,
-                            bool with_double) {
+void check_minimal_polytope(Source& src, Report& rep, const Pool<n>& pool,
+                            std::optional<MinimalPolytope<Exact, n>>& e_out,
+                            std::optional<MinimalPolytope<Filtered, n>>& f_out,
+                            std::optional<MinimalPolytope<Double, n>>& d_out, bool with_double) {
   const auto [ia, ib] = random_face_pair<n>(src, pool);
   const auto fa = build_face<Exact, n>(ia.pts), fb = build_face<Exact, n>(ib.pts);
   if (!fa.face || !fb.face) return;
@@ -133,8 +138,8 @@ void check_minimal_polytope(Source& src, Report& rep, const Pool<n>& pool, std::
   PolytopeOutcome<Double, n> d;
   if (with_double) d = build_minimal_polytope<Double, n>(*fa.face, *fb.face);
   if (e.mp.has_value() != f.mp.has_value() || e.rule != f.rule || e.rule.starts_with("unexpected"))
-    return rep.fail(check, "outcomes differ (exact " + (e.mp ? "ok" : e.rule) + ", filtered " + (f.mp ? "ok" : f.rule) +
-                               ") on " + desc);
+    return rep.fail(check, "outcomes differ (exact " + (e.mp ? "ok" : e.rule) + ", filtered " +
+                               (f.mp ? "ok" : f.rule) + ") on " + desc);
   if (!e.mp) {
     if (with_double && (d.mp || d.rule != e.rule)) rep.double_disagrees(check);
     return;

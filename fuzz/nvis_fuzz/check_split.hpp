@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "nvis/polytope/split.hpp"
-#include "nvis/polytope/validate.hpp"
+#include "nvis/testing/validate.hpp"
 #include "nvis_fuzz/canonical.hpp"
 #include "nvis_fuzz/check_minimal_polytope.hpp"
 #include "nvis_fuzz/check_vec_ops.hpp"
@@ -41,8 +41,15 @@ Flat<n> random_flat(Source& src, const Pool<n>& pool) {
 
 template <std::size_t n>
 SplitStep<n> random_split_step(Source& src, const Pool<n>& pool) {
-  return {static_cast<unsigned>(src.below(5)), src.below(1 << 16), src.below(1 << 16), src.below(1 << 16),
-          random_flat<n>(src, pool), random_flat<n>(src, pool), random_flat<n>(src, pool), src.chance(2), src.chance(2)};
+  return {static_cast<unsigned>(src.below(5)),
+          src.below(1 << 16),
+          src.below(1 << 16),
+          src.below(1 << 16),
+          random_flat<n>(src, pool),
+          random_flat<n>(src, pool),
+          random_flat<n>(src, pool),
+          src.chance(2),
+          src.chance(2)};
 }
 
 template <class K, std::size_t n>
@@ -59,7 +66,8 @@ typename K::template Vec<line_space_dim<n>> split_hyperplane(const SplitStep<n>&
   }
   const Vec& u = c.vertex(vo[s.u % vo.size()]);
   const Vec& w = c.vertex(vo[s.w % vo.size()]);
-  const Vec g1 = flat_vec<K, n>(s.f1.points, s.f1.orientation), g2 = flat_vec<K, n>(s.f2.points, s.f2.orientation),
+  const Vec g1 = flat_vec<K, n>(s.f1.points, s.f1.orientation),
+            g2 = flat_vec<K, n>(s.f2.points, s.f2.orientation),
             g3 = flat_vec<K, n>(s.f3.points, s.f3.orientation);
   Vec h = g1;
   if (s.kind == 0) h = K::combine(u, g1, g2);
@@ -79,17 +87,17 @@ std::optional<LineCone<K, n>> split_step(const SplitStep<n>& s, const LineCone<K
 
 template <std::size_t n>
 std::string describe_step(const SplitStep<n>& s) {
-  return "kind " + std::to_string(s.kind) + " u " + std::to_string(s.u) + " w " + std::to_string(s.w) + " facet " +
-         std::to_string(s.facet) + (s.negate ? " negated" : "") + (s.keep_positive ? " keep +" : " keep -") +
-         " flats " + hex(s.f1.points[0]) + "...";
+  return "kind " + std::to_string(s.kind) + " u " + std::to_string(s.u) + " w " + std::to_string(s.w) +
+         " facet " + std::to_string(s.facet) + (s.negate ? " negated" : "") +
+         (s.keep_positive ? " keep +" : " keep -") + " flats " + hex(s.f1.points[0]) + "...";
 }
 
 // Double's step, on Double's own chain: counted when it throws, loses the
 // part, differs in size from Exact's or is invalid. It goes on from an invalid
 // part too, since Double must never crash or loop on what it produced.
 template <std::size_t n>
-std::optional<LineCone<Double, n>> double_step(Report& rep, const SplitStep<n>& s, const LineCone<Double, n>& d,
-                                               const LineCone<Exact, n>& e) {
+std::optional<LineCone<Double, n>> double_step(Report& rep, const SplitStep<n>& s,
+                                               const LineCone<Double, n>& d, const LineCone<Exact, n>& e) {
   try {
     auto dn = split_step<Double, n>(s, d);
     if (!dn) {
@@ -113,8 +121,9 @@ template <std::size_t n>
 inline constexpr std::size_t kMaxChainVertices = n <= 3 ? 48 : 32;
 
 template <std::size_t n>
-void check_split_chain(Source& src, Report& rep, const Pool<n>& pool, LineCone<Exact, n> e, LineCone<Filtered, n> f,
-                       std::optional<LineCone<Double, n>> d, const std::string& origin) {
+void check_split_chain(Source& src, Report& rep, const Pool<n>& pool, LineCone<Exact, n> e,
+                       LineCone<Filtered, n> f, std::optional<LineCone<Double, n>> d,
+                       const std::string& origin) {
   const std::string check = named<n>("split_chain");
   rep.ran(check);
   std::string history = origin;
@@ -130,7 +139,8 @@ void check_split_chain(Source& src, Report& rep, const Pool<n>& pool, LineCone<E
     const bool lattice = lattice_is_cheap(*en);
     const auto re = validate(*en, lattice), rf = validate(*fn, lattice);
     if (!re.ok() || !rf.ok())
-      return rep.fail(check, "invalid part (" + (re.ok() ? rf.problems[0] : re.problems[0]) + ") after " + history);
+      return rep.fail(check,
+                      "invalid part (" + (re.ok() ? rf.problems[0] : re.problems[0]) + ") after " + history);
     if (re.f_vector != rf.f_vector) return rep.fail(check, "f-vectors differ after " + history);
     if (d) d = double_step<n>(rep, s, *d, *en);
     if (d && d->num_vertices() > 4 * kMaxChainVertices<n>) d.reset();

@@ -1,5 +1,5 @@
 #pragma once
-// Global visibility (issue 5, Sect. 3) on random and degenerate scenes
+// Global visibility on random and degenerate scenes
 // (gen_scenes.hpp): Filtered must build Exact's BSP tree (the same nodes,
 // hyperplane sources, leaf labels and counts) and give Exact's `visibility`
 // answer, or fail with the same rule; every witness of either is checked
@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "nvis/geometry/stabs.hpp"
+#include "nvis/testing/judge_witness.hpp"
 #include "nvis/visibility/visibility.hpp"
 #include "nvis_fuzz/compare.hpp"
 #include "nvis_fuzz/format.hpp"
 #include "nvis_fuzz/gen_scenes.hpp"
-#include "nvis_fuzz/judge_witness.hpp"
 
 namespace nvis::fuzz {
 

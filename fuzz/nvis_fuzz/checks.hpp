@@ -16,7 +16,7 @@ namespace nvis::fuzz {
 // kDoublePolytopes adds Double's minimal polytopes and split chains, which
 // are checked for crashes and hangs only (docs/fuzzing.md: Double can loop in
 // minimal_polytope, so the ctest run leaves it out until that is fixed).
-// kVisibility (scenes with occluders, issue 5) has its own ctest run and
+// kVisibility (scenes with occluders) has its own ctest run and
 // time budget, so it is not in kCertified.
 enum Family : unsigned {
   kPredicates = 1,

@@ -1,5 +1,5 @@
 #pragma once
-// Visibility scenes (issue 5, Sect. 3): faces A and B from the face-pair
+// Visibility scenes: faces A and B from the face-pair
 // generator (sharing points, touching or cutting each other's hyperplane,
 // parallel, in general position), and a few convex occluders of the kinds
 // that break a visibility structure: random; between the faces (dyadic

@@ -19,7 +19,7 @@ endfunction()
 step("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component nvis_library)
 step("configure" ${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
      -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix})
-step("build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+step("build" ${CMAKE_COMMAND} --build ${WORK_DIR}/build --parallel 2)
 step("run" ${WORK_DIR}/build/app)
 
 set(expected "interior boundary miss in_plane face.not_planar\n")

@@ -17,11 +17,11 @@
 #include "nvis/geometry/face.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
-#include "nvis/visibility/blocked.hpp"
-#include "nvis/visibility/region.hpp"
-#include "nvis/visibility/sampled.hpp"
-#include "nvis/visibility/serialize.hpp"
+#include "nvis/visibility/region/region.hpp"
+#include "nvis/visibility/shaft/blocked.hpp"
+#include "nvis/visibility/tree/serialize.hpp"
 #include "nvis/visibility/visibility.hpp"
+#include "nvis/visibility/witness/sampled.hpp"
 
 // EXTERN is `extern` for the declarations and empty for the definitions.
 #define NVIS_VISIBILITY_INSTANCES(EXTERN, K, n)                                                              \

@@ -13,6 +13,7 @@
 
 #include "nvis/kernels/exact_enclosure.hpp"
 #include "nvis/kernels/exact_vector.hpp"
+#include "nvis/kernels/kernel.hpp"
 #include "nvis/kernels/number_tag.hpp"
 #include "nvis/kernels/sign.hpp"
 
@@ -113,5 +114,7 @@ struct Exact {
     return nvis::enclosure<D>(a);
   }
 };
+
+static_assert(Kernel<Exact>);
 
 }  // namespace nvis

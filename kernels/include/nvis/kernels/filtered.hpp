@@ -27,6 +27,7 @@
 
 #include "nvis/kernels/exact.hpp"
 #include "nvis/kernels/interval.hpp"
+#include "nvis/kernels/kernel.hpp"
 #include "nvis/kernels/lazy_exact.hpp"
 #include "nvis/kernels/modular.hpp"
 #include "nvis/kernels/number_tag.hpp"
@@ -264,7 +265,7 @@ struct Filtered {
   }
 
   // An interval enclosure of a positive multiple of the vector: what an
-  // algorithm-level filter (visibility/region_filter.hpp) computes with
+  // algorithm-level filter (visibility/region/region_filter.hpp) computes with
   // before it falls back to the kernel's own operations.
   template <std::size_t D>
   static std::array<Interval, D> enclosure(const Vec<D>& a) {
@@ -274,7 +275,7 @@ struct Filtered {
   // The enclosure the vector was made with: unlike enclosure(), not a
   // function of which exact values were evaluated since, so a filter that
   // computes its output from it gives the same doubles whatever ran before
-  // (a lazy tree and the whole one, visibility/lazy.hpp).
+  // (a lazy tree and the whole one, visibility/tree/lazy.hpp).
   template <std::size_t D>
   static std::array<Interval, D> first_enclosure(const Vec<D>& a) {
     return a.iv;
@@ -347,5 +348,7 @@ struct Filtered {
     return s;
   }
 };
+
+static_assert(Kernel<Filtered>);
 
 }  // namespace nvis

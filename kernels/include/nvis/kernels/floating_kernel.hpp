@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 
+#include "nvis/kernels/kernel.hpp"
 #include "nvis/kernels/number_tag.hpp"
 #include "nvis/kernels/sign.hpp"
 
@@ -127,5 +128,7 @@ struct DoubleName {
 
 // Plain IEEE double.
 using Double = FloatingKernel<double, DoubleName>;
+
+static_assert(Kernel<Double>);
 
 }  // namespace nvis

@@ -6,6 +6,7 @@
 #include <boost/multiprecision/mpfr.hpp>
 
 #include "nvis/kernels/floating_kernel.hpp"
+#include "nvis/kernels/kernel.hpp"
 
 namespace nvis {
 
@@ -16,11 +17,13 @@ struct MpfrName {
 
 // Boost's mpfr backend counts decimal digits; 0.30103 decimal digits per bit.
 template <unsigned Bits>
-using MpfrNumber = boost::multiprecision::number<
-    boost::multiprecision::mpfr_float_backend<(Bits * 30103u) / 100000u + 1u>,
-    boost::multiprecision::et_off>;
+using MpfrNumber =
+    boost::multiprecision::number<boost::multiprecision::mpfr_float_backend<(Bits * 30103u) / 100000u + 1u>,
+                                  boost::multiprecision::et_off>;
 
 template <unsigned Bits>
 using Mpfr = FloatingKernel<MpfrNumber<Bits>, MpfrName<Bits>>;
+
+static_assert(Kernel<Mpfr<106>>);
 
 }  // namespace nvis

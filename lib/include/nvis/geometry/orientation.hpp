@@ -17,6 +17,7 @@
 
 #include "nvis/algebra/products.hpp"
 #include "nvis/geometry/point.hpp"
+#include "nvis/kernels/error.hpp"
 #include "nvis/kernels/perm_double.hpp"
 #include "nvis/kernels/sign.hpp"
 
@@ -200,8 +201,20 @@ std::array<std::array<double, N - 1>, N - 1> minor_rows(const std::array<std::ar
 // are again affine points: the same sign from a smaller determinant that
 // the column filter can take, and whose exact zeros (the faces parallel to
 // e_k) are cheap to prove, instead of the full one in the kernel's stages.
+// A NaN or an infinity has no sign to certify: the interval filter would
+// pass it on and the exact stage cannot represent it, so it is refused
+// here, before either (a handful of compares, against tens of ns a sign).
+template <std::size_t N>
+void require_finite(const std::array<std::array<double, N>, N>& rows) {
+  for (const auto& r : rows)
+    for (double x : r)
+      if (!std::isfinite(x))
+        throw Error("point.finite", "a point of the determinant has a NaN or infinite coordinate");
+}
+
 template <class K, std::size_t N>
 Sign orientation(const std::array<std::array<double, N>, N>& rows) {
+  require_finite<N>(rows);
   if constexpr (N >= 3) {
     if (const auto b = detail::basis_row<N>(rows)) {
       const Sign s = orientation<K, N - 1>(detail::minor_rows<N>(rows, b->first, b->second));

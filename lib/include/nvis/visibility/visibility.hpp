@@ -23,13 +23,13 @@
 #include <utility>
 #include <vector>
 
-#include "nvis/visibility/blocked.hpp"
-#include "nvis/visibility/build.hpp"
-#include "nvis/visibility/cells.hpp"
-#include "nvis/visibility/grassmann.hpp"
-#include "nvis/visibility/quadric_witness.hpp"
-#include "nvis/visibility/sampled.hpp"
-#include "nvis/visibility/witness.hpp"
+#include "nvis/visibility/shaft/blocked.hpp"
+#include "nvis/visibility/tree/build.hpp"
+#include "nvis/visibility/tree/cells.hpp"
+#include "nvis/visibility/witness/grassmann.hpp"
+#include "nvis/visibility/witness/quadric_witness.hpp"
+#include "nvis/visibility/witness/sampled.hpp"
+#include "nvis/visibility/witness/witness.hpp"
 
 namespace nvis {
 

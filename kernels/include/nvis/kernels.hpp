@@ -1,0 +1,7 @@
+#pragma once
+// The arithmetic layer in one include: the kernels (Double, Filtered, Exact,
+// Mpfr<bits>), the concept they satisfy, and the library's Error.
+#include "nvis/kernels/error.hpp"
+#include "nvis/kernels/kernel.hpp"
+#include "nvis/kernels/kernels.hpp"
+#include "nvis/kernels/mpfr.hpp"
