@@ -16,9 +16,9 @@
 // allocated only once made: most vertices of a Filtered split never need
 // either, and holding them inline (15 mpz_init/clear and 720 bytes per
 // vertex at n = 5) was, with two smaller costs, half of that split
-// (docs/benchmarks.md, "Lazy edges"). Both are made once by Once (once.hpp),
-// not std::call_once, whose system call per first run was a fifth of the
-// n = 3 split.
+// (docs/history/benchmarks-2026-12.md, "Lazy edges"). Both are made once by
+// Once (once.hpp), not std::call_once, whose system call per first run was a
+// fifth of the n = 3 split.
 #include <array>
 #include <functional>
 #include <memory>
@@ -102,8 +102,8 @@ class LazyExact {
 // The nodes of one split's cut vertices in one allocation: a split makes
 // up to p (N - p) of them at once (docs/polytopes.md), and a heap node each
 // (144 bytes, past glibc's fast bins) was a share of the allocator's 17 %
-// of the n = 3 Filtered split (docs/benchmarks.md, "Once, not
-// std::call_once"). Each vertex holds the block through an aliasing
+// of the n = 3 Filtered split (docs/history/benchmarks-2026-12.md, "Once,
+// not std::call_once"). Each vertex holds the block through an aliasing
 // shared_ptr, so the block lives while any of its vertices does; the cut
 // vertices lie on h, in both parts of the split, so they mostly die
 // together.

@@ -4,7 +4,7 @@
 // every first run, whether or not a thread waits. A Filtered split runs a
 // first step on most vertices it makes (an enclosure re-derived, an exact
 // value), and those system calls were a fifth of the n = 3 split
-// (docs/benchmarks.md, "Lazy edges").
+// (docs/history/benchmarks-2026-12.md, "Once, not std::call_once").
 //
 // A thread that finds the step running elsewhere yields until it is done:
 // two threads meet on one vertex rarely, and the step (an exact evaluation
