@@ -182,6 +182,40 @@ TEST_CASE("a face with more points than the facet search can afford is refused, 
   CHECK(make_face<Filtered, 3>(ring).vertices.size() >= 3);
 }
 
+TEST_CASE("a face of 200,000 points of the 5-space is refused, the facet search's cost not overflowing") {
+  // Regression: binomial(k, 4) k in std::size_t wrapped from about 100,000
+  // points on, and the cap let the face through to a search of 10^25 steps.
+  std::vector<Point<5>> pts;
+  for (int i = 0; i < 200000; ++i) pts.push_back({double(i), double(i % 7), double(i % 3), double(i % 5), 0});
+  try {
+    make_face<Filtered, 5>(pts);
+    FAIL("no error");
+  } catch (const Error& e) {
+    CHECK(e.rule() == "face.too_many_points");
+    CHECK(std::string(e.what()).find("got 200000") != std::string::npos);
+  }
+  CHECK(detail::max_face_points(2) == 4472);
+  CHECK(detail::max_face_points(3) == 342);
+  CHECK(detail::max_face_points(4) == 105);
+  CHECK(detail::max_face_points(5) == 55);
+}
+
+TEST_CASE("repeated points are dropped in one sort, keeping first occurrences in input order") {
+  // 0.0 and -0.0 are one point, kept as first written.
+  const std::vector<Point<3>> pts{{1, 0, 0}, {0, -0.0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {0, 1, 0}};
+  const auto d = detail::distinct_points<3>(pts);
+  REQUIRE(d == std::vector<Point<3>>{{1, 0, 0}, {0, 0, 0}, {0, 1, 0}});
+  CHECK(std::signbit(d[1][1]));
+  // A face of 100,000 points (40 distinct) is built: the duplicates cost a
+  // sort, not a quadratic scan, before the cap counts the distinct ones.
+  std::vector<Point<3>> many;
+  for (int i = 0; i < 100000; ++i) {
+    const double a = (i % 40) * 0.15707963267948966;
+    many.push_back({std::cos(a), std::sin(a), 1});
+  }
+  CHECK(make_face<Filtered, 3>(many).vertices.size() >= 3);
+}
+
 namespace {
 
 // The rule a predicate's Error names, or "" when it answered.

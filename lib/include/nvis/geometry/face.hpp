@@ -28,16 +28,25 @@ struct Face {
 
 namespace detail {
 
+// The points without repeats, first occurrences in input order. By sorting,
+// O(k log k): the quadratic scan it replaces ran before the size cap, so a
+// face of 100,000 points took seconds to be refused. `<` on arrays treats
+// 0.0 and -0.0 as equal, as `==` does, so equal points sort together.
 template <std::size_t n>
 std::vector<Point<n>> distinct_points(const std::vector<Point<n>>& pts) {
-  std::vector<Point<n>> out;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
+  for (std::size_t i = 0; i < pts.size(); ++i)
     if (!is_finite<n>(pts[i]))
       throw Error("point.finite", "point " + std::to_string(i) + " of the face has a NaN or infinite coordinate");
-    bool seen = false;
-    for (const auto& q : out) seen = seen || q == pts[i];
-    if (!seen) out.push_back(pts[i]);
-  }
+  std::vector<std::size_t> order(pts.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&pts](std::size_t a, std::size_t b) { return pts[a] < pts[b]; });
+  std::vector<bool> first(pts.size(), false);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    first[order[i]] = i == 0 || !(pts[order[i - 1]] == pts[order[i]]);
+  std::vector<Point<n>> out;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (first[i]) out.push_back(pts[i]);
   return out;
 }
 
@@ -90,10 +99,24 @@ Sign in_plane_side(const std::array<HPoint<n>, n - 1>& r, const HPoint<n>& x, co
 
 inline constexpr double max_face_work = 2e7;
 
+// The facet search's cost for k points, binomial(k, n-1) k, in doubles: in
+// std::size_t, binomial(k, 4) overflowed from about 100,000 points on, and
+// the wrapped value let such a face through the cap to a search of 10^25
+// steps.
+inline double face_work(std::size_t k, std::size_t n) {
+  if (k + 1 < n) return 0;
+  // binomial(k, n-1) as prod (k-(n-1)+i)/i: each partial product is a
+  // binomial coefficient, so it is exact while below 2^53.
+  double subsets = 1;
+  for (std::size_t i = 1; i < n; ++i)
+    subsets = subsets * static_cast<double>(k + i - (n - 1)) / static_cast<double>(i);
+  return subsets * static_cast<double>(k);
+}
+
 // The largest point count whose facet search stays within max_face_work.
 inline std::size_t max_face_points(std::size_t n) {
   std::size_t k = n;
-  while (static_cast<double>(binomial(k + 1, n - 1)) * static_cast<double>(k + 1) <= max_face_work) ++k;
+  while (face_work(k + 1, n) <= max_face_work) ++k;
   return k;
 }
 
@@ -125,7 +148,7 @@ Face<n> make_face(const std::vector<Point<n>>& input) {
                                            std::to_string(pts.size()));
   // The facets are found among all (n-1)-subsets, each checked against every
   // point: refuse inputs whose cost would make a query hang.
-  if (static_cast<double>(binomial(pts.size(), n - 1)) * static_cast<double>(pts.size()) > detail::max_face_work)
+  if (detail::face_work(pts.size(), n) > detail::max_face_work)
     throw Error("face.too_many_points", "a face of the " + std::to_string(n) + "-space may have at most " +
                                             std::to_string(detail::max_face_points(n)) + " distinct points, got " +
                                             std::to_string(pts.size()));
