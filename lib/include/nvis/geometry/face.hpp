@@ -14,6 +14,7 @@
 #include "nvis/geometry/line_space.hpp"
 #include "nvis/geometry/orientation.hpp"
 #include "nvis/geometry/point.hpp"
+#include "nvis/kernels/budget.hpp"
 #include "nvis/kernels/error.hpp"
 
 namespace nvis {
@@ -181,6 +182,7 @@ Face<n> make_face(const std::vector<Point<n>>& input) {
   // by the set of points they contain.
   std::vector<std::vector<bool>> tight_sets;
   detail::for_each_subset(pts.size(), n - 1, [&](const std::vector<std::size_t>& s) {
+    charge_budget(pts.size());
     std::array<HPoint<n>, n - 1> r;
     for (std::size_t i = 0; i + 1 < n; ++i) r[i] = homogeneous<n>(pts[s[i]]);
     std::vector<bool> tight(pts.size());
@@ -204,6 +206,7 @@ Face<n> make_face(const std::vector<Point<n>>& input) {
   });
   // A point is a vertex iff no other point lies on every facet it lies on.
   for (std::size_t i = 0; i < pts.size(); ++i) {
+    charge_budget(pts.size());
     bool vertex = true;
     for (std::size_t j = 0; j < pts.size() && vertex; ++j) {
       if (j == i) continue;

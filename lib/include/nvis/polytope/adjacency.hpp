@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/polytope/bit_rows.hpp"
 #include "nvis/polytope/index_set.hpp"
 
@@ -97,6 +98,7 @@ class AdjacencyTest {
   template <class M, class F>
   void for_each_candidate(std::size_t a, std::size_t first, M&& mask, F& f) {
     const std::size_t m = constraints_of_.rows(), w = rays_on_.words();
+    charge_budget(w);  // budget.hpp: one ray's candidates at a time
     plane_.resize((planes + 1) * w);
     count_common(a, first);
     for (std::size_t i = first; i < w; ++i)

@@ -4,6 +4,8 @@
 // constraint at a time from the whole space. Each step is the split of the
 // current cone by the constraint's hyperplane, keeping the positive part,
 // with the same combinatorial adjacency test as the Bajaj-Pascucci split.
+// Each constraint and each row of a step's pair test is charged to the
+// thread's budget (budget.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/kernels/error.hpp"
 #include "nvis/kernels/sign.hpp"
 #include "nvis/polytope/adjacency.hpp"
@@ -36,6 +39,7 @@ class DoubleDescription {
 
   // Add the constraint g . x >= 0, known by the index k.
   void add(const Vec& g, std::size_t k) {
+    charge_budget(rays_.size() + lineality_.size());
     if (!cut_lineality(g, k)) cut_rays(g, k);
     processed_.insert(k);
     ++count_;
@@ -73,6 +77,8 @@ class DoubleDescription {
     std::vector<std::uint32_t> pos, neg, all;
     std::vector<Sign> sign(rays_.size());
     for (std::size_t r = 0; r < rays_.size(); ++r) {
+      // Exact signs (a ray on g) make this loop dearer than the pair tests.
+      if (r % 64 == 63) charge_budget(64);
       sign[r] = K::sign_dot(g, rays_[r]);
       all.push_back(static_cast<std::uint32_t>(r));
       if (sign[r] == Sign::Positive) pos.push_back(static_cast<std::uint32_t>(r));
@@ -86,7 +92,9 @@ class DoubleDescription {
     AdjacencyTest test(tight_, all, width, min_common);
     std::vector<Vec> rays;
     std::vector<IndexSet> tight;
-    for (std::uint32_t p : pos)
+    // One step can test hundreds of millions of pairs: charged per row.
+    for (std::uint32_t p : pos) {
+      charge_budget(neg.size());
       for (std::uint32_t q : neg)
         if (test.adjacent(p, q)) {
           check_floating_cap(rays.size());
@@ -94,6 +102,7 @@ class DoubleDescription {
           tight.push_back(tight_[p] & tight_[q]);
           tight.back().insert(k);
         }
+    }
     for (std::size_t r = 0; r < rays_.size(); ++r) {
       if (sign[r] == Sign::Negative) continue;
       rays.push_back(rays_[r]);

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/kernels/error.hpp"
 #include "nvis/polytope/adjacency.hpp"
 #include "nvis/polytope/cone.hpp"
@@ -38,6 +39,7 @@ inline std::vector<std::uint32_t> extreme_generators(const std::vector<IndexSet>
                                                      std::size_t num_facets) {
   std::vector<std::uint32_t> out;
   for (std::uint32_t g : live) {
+    charge_budget(live.size());  // budget.hpp
     if (on[g].count() == num_facets)
       throw Error(
           "cone.not_pointed",

@@ -10,6 +10,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/polytope/cone.hpp"
 #include "nvis/polytope/index_set.hpp"
 
@@ -64,6 +65,7 @@ FaceLattice face_lattice(const Cone<D, K>& c) {
     std::unordered_map<IndexSet, std::size_t, IndexSetHash> index;
     std::vector<std::vector<std::size_t>> below(top.size());
     for (std::size_t g = 0; g < top.size(); ++g) {
+      charge_budget(facets.size());  // budget.hpp: a level can take minutes
       std::unordered_set<IndexSet, IndexSetHash> cand;
       for (const auto& f : facets) {
         IndexSet s = top[g] & f;

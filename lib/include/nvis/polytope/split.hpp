@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/kernels/sign.hpp"
 #include "nvis/kernels/support.hpp"
 #include "nvis/polytope/adjacency.hpp"
@@ -236,6 +237,7 @@ std::vector<typename K::template Vec<D>> cut_vertices(const Cone<D, K>& cone,
 
 template <std::size_t D, class K>
 SplitResult<D, K> split(const Cone<D, K>& cone, const typename K::template Vec<D>& h) {
+  charge_budget(cone.num_vertices());  // budget.hpp
   std::vector<Sign> sign(cone.num_vertices());
   K::template sign_dots<D>(h, cone.vertices(), sign);
   bool pos = false, neg = false;

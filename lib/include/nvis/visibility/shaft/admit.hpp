@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/visibility/shaft/blocker.hpp"
 #include "nvis/visibility/tree/bsp.hpp"
 #include "nvis/visibility/tree/cell_sides.hpp"
@@ -38,6 +39,7 @@ int possible_classes(const LineCone<K, n>& c, const Blocker<K, n>& b) {
 template <class K, std::size_t n>
 std::optional<Blocker<K, n>> admit_blocker(const VisibilityStructure<K, n>& s, std::size_t p, std::uint32_t o,
                                            BuildStats& stats) {
+  charge_budget();  // budget.hpp: linear in the occluders, but each clips a face
   const auto& piece = s.shaft.pieces[p];
   auto b = make_blocker<K, n>(s.shaft, piece, s.occluders[o], s.options.cull);
   if (!b) {

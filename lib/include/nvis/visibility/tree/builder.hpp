@@ -29,6 +29,7 @@
 #include <tuple>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/polytope/split.hpp"
 #include "nvis/visibility/shaft/admit.hpp"
 #include "nvis/visibility/tree/bsp.hpp"
@@ -87,6 +88,7 @@ class BspBuilder {
   // same insertions in any order of leaves give the same tree, so a lazy
   // tree (lazy.hpp) grows into the one build() makes.
   void advance(std::uint32_t leaf) {
+    charge_budget();  // budget.hpp: one insertion (its splits are charged too)
     const std::uint32_t p = node_piece_[leaf], k = s_.pending[leaf];
     s_.pending[leaf] = no_pending;
     const std::size_t first = s_.nodes.size();

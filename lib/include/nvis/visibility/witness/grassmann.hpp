@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "nvis/algebra/products.hpp"
+#include "nvis/kernels/budget.hpp"
 #include "nvis/kernels/filtered.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
 
@@ -57,6 +58,7 @@ bool one_signed_component(const std::vector<LineVec<K, n>>& v, std::size_t c) {
     neg = neg || s == Sign::Negative;
     return pos && neg;
   };
+  charge_budget(v.size() * (v.size() + 1) / 2);  // budget.hpp: the pairs below
   // Reused across calls: this runs for every leaf the builder makes.
   thread_local std::vector<std::pair<std::size_t, std::size_t>> unsure;
   unsure.clear();
@@ -91,6 +93,7 @@ bool one_signed_component(const std::vector<LineVec<K, n>>& v, std::size_t c) {
   // showed both signs only after thousands of them in vertex order.
   const std::size_t u = unsure.size(), step = u % 1000003 == 0 ? 1 : 1000003;
   for (std::size_t t = 0; t < u; ++t) {
+    charge_budget();  // an exact product each
     const auto [i, j] = unsure[(t * step) % u];
     if (see(K::sign_apply(polar, v[i], v[j]))) return false;
   }
@@ -147,11 +150,13 @@ bool meets_grassmannian(const LineCone<K, n>& cell) {
           },
           x));
     bool pos = false, neg = false;
-    for (std::size_t i = 0; i < v.size() && !(pos && neg); ++i)
+    for (std::size_t i = 0; i < v.size() && !(pos && neg); ++i) {
+      charge_budget(v.size());  // budget.hpp
       for (std::size_t j = i; j < v.size() && !(pos && neg); ++j) {
         pos = pos || detail::takes_sign<K, n>(v[i], v[j], q[i], q[j], Sign::Positive);
         neg = neg || detail::takes_sign<K, n>(v[i], v[j], q[i], q[j], Sign::Negative);
       }
+    }
     return pos && neg;
   } else {
     return false;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "nvis/algebra/products.hpp"
+#include "nvis/kernels/budget.hpp"
 #include "nvis/visibility/witness/exact_witness.hpp"
 #include "nvis/visibility/witness/witness.hpp"
 
@@ -82,9 +83,11 @@ inline SignedPoints signed_points(const std::vector<ExactLine3>& v, const ExactL
   SignedPoints out;
   out.add(sum);
   for (const auto& x : v) add_pulled(out, x, 1, sum, v.size());
-  for (std::size_t i = 0; i < v.size() && !out.both(); ++i)
+  for (std::size_t i = 0; i < v.size() && !out.both(); ++i) {
+    charge_budget(v.size());  // budget.hpp
     for (std::size_t j = i + 1; j < v.size() && !out.both(); ++j)
       add_segment_extreme(out, v[i], v[j], sum, v.size());
+  }
   return out;
 }
 
@@ -95,6 +98,7 @@ template <class F>
 bool bisect_quadric(const ExactLine3& p, const ExactLine3& r, F accept) {
   mpz_class lo = 0, d = 1;
   for (int step = 1; step <= 120; ++step) {
+    charge_budget();  // budget.hpp
     d *= 2;
     lo *= 2;
     const mpz_class mid = lo + 1;

@@ -46,6 +46,7 @@
 #include <optional>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/visibility/region/face_chart.hpp"
 #include "nvis/visibility/shaft/admit.hpp"
 #include "nvis/visibility/shaft/blocker_point.hpp"
@@ -139,6 +140,7 @@ template <class K, std::size_t n>
 void try_line(const Shaft<K, n>& shaft, const std::vector<std::vector<AdmittedBlocker<K, n>>>& blockers,
               const Point<n>& a, const Point<n>& b, SampledWitnesses<n>& w) {
   if (a == b) return;
+  charge_budget(1 + blockers.size());  // budget.hpp
   ++w.lines;
   const auto l = line_vec<K, n>(homogeneous<n>(a), homogeneous<n>(b));
   for (std::size_t p = 0; p < shaft.pieces.size(); ++p) {

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "nvis/geometry/point.hpp"
+#include "nvis/kernels/budget.hpp"
 #include "nvis/visibility/shaft/line_maps.hpp"
 #include "nvis/visibility/shaft/shaft.hpp"
 #include "nvis/visibility/witness/exact_witness.hpp"
@@ -110,6 +111,7 @@ std::vector<std::array<double, line_space_dim<n>>> witness_candidates(const Line
 template <class K, std::size_t n>
 std::optional<Segment<n>> accepted(const LineCone<K, n>& cell, const std::optional<Point<n>>& a,
                                    const std::optional<Point<n>>& b) {
+  charge_budget(cell.num_facets());  // budget.hpp: every witness search tests its candidates here
   if (!a || !b || *a == *b) return std::nullopt;
   if (!cell.contains_strictly(line_vec<K, n>(homogeneous<n>(*a), homogeneous<n>(*b)))) return std::nullopt;
   return Segment<n>{*a, *b};
