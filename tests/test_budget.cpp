@@ -37,13 +37,13 @@ std::vector<Point<5>> simplex5(std::uint64_t& state, double h) {
   return f;
 }
 
-// The f-vectors of the minimal polytope of a face pair of the 4-space: a
-// hull, a face lattice and their loops, a few milliseconds.
+// The f-vectors of the minimal polytope of two squares of the 3-space, one
+// turned: faces, a hull, a face lattice and their loops, a millisecond.
 std::vector<std::vector<std::size_t>> small_job() {
-  const auto A = make_face<Filtered, 4>({{0, 0, 0, 0}, {2, 0, 0, 0}, {0, 2, 0, 0}, {0, 0, 2, 0}});
-  const auto B = make_face<Filtered, 4>({{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}});
+  const auto A = make_face<Filtered, 3>({{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}});
+  const auto B = make_face<Filtered, 3>({{1, -0.5, 1}, {2.5, 1, 1}, {1, 2.5, 1}, {-0.5, 1, 1}});
   std::vector<std::vector<std::size_t>> out;
-  for (const auto& c : minimal_polytope<Filtered, 4>(A, B).polytopes()) out.push_back(f_vector(c));
+  for (const auto& c : minimal_polytope<Filtered, 3>(A, B).polytopes()) out.push_back(f_vector(c));
   return out;
 }
 

@@ -1,5 +1,6 @@
-// One query line to one answer line: parse, read op and kernel, hand the
-// query to its op, and turn every failure into the protocol's error object.
+// One query line to one answer line: parse, read op, kernel and limit, hand
+// the query to its op under its limit, and turn every failure into the
+// protocol's error object.
 #include "query/answer.hpp"
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/kernels/error.hpp"
 #include "query/op.hpp"
 #include "query/parse_line.hpp"
@@ -66,32 +68,48 @@ OpFunction read_op(const json& query) {
   return op;
 }
 
-json answer_query(const json& query, Kernel default_kernel) {
+// The op's answer within the query's limit: the budget is this thread's
+// while the op runs (budget.hpp), and its limit.exceeded is an error answer
+// like any other.
+json run_op(OpFunction op, const Query& q, const Limit& limit) {
+  if (!limit.any()) return op(q);
+  Budget budget;
+  if (limit.seconds) budget.limit_cpu_seconds(*limit.seconds);
+  if (limit.work) budget.limit_work(*limit.work);
+  BudgetScope scope(budget);
+  return op(q);
+}
+
+json answer_query(const json& query, const Defaults& defaults) {
   if (!query.is_object()) throw Error("query.object", std::string("a query is a JSON object, got ") + query.type_name());
   const auto id = query.find("id");
   if (id != query.end() && nesting_depth(*id) > max_id_depth)
     throw Error("query.id", "the id nests deeper than " + std::to_string(max_id_depth) + " levels");
   const OpFunction op = read_op(query);
-  json answer = op(Query{query, read_kernel(query, default_kernel)});
+  const Kernel kernel = read_kernel(query, defaults.kernel);
+  json answer = run_op(op, Query{query, kernel}, read_limit(query, defaults.limit));
   if (id != query.end()) answer["id"] = *id;
   return answer;
 }
 
 }  // namespace
 
-std::string answer_line(const std::string& line, Kernel default_kernel) {
+std::string answer_line(const std::string& line, const Defaults& defaults) {
   json query;
   try {
     ParsedLine parsed = parse_line(line);
     query = std::move(parsed.value);
-    if (parsed.out_of_range_number)
-      throw Error("number.range", "the number " + *parsed.out_of_range_number + " is outside the double range");
-    return dump(answer_query(query, default_kernel));
+    if (parsed.refused) throw Error(parsed.refused->rule, parsed.refused->message);
+    return dump(answer_query(query, defaults));
   } catch (const Error& e) {
     return error_line(e, query);
   } catch (const std::exception& e) {
     return error_line(Error("internal", std::string("internal error, please report it: ") + e.what()), query);
   }
+}
+
+std::string answer_line(const std::string& line, Kernel default_kernel) {
+  return answer_line(line, Defaults{default_kernel, {}});
 }
 
 }  // namespace nvis::query

@@ -1,6 +1,8 @@
 #pragma once
-// `nvis query [--kernel double|filtered|exact]`: JSON Lines queries on
-// standard input, answers on standard output (PROTOCOL.md).
+// `nvis query [--kernel double|filtered|exact] [--limit-seconds S]
+// [--limit-work W]`: JSON Lines queries on standard input, answers on
+// standard output (PROTOCOL.md); the limits are the defaults of queries
+// without a "limit" member.
 #include <CLI/CLI.hpp>
 
 namespace nvis::cli {

@@ -34,7 +34,7 @@ nlohmann::json visible_of(const nlohmann::json& a, const nlohmann::json& b, cons
 nlohmann::json answer_visible(const Query& query) {
   const auto& a = require_array(member(query.body, "a"), "\"a\"", "face.array");
   const auto& b = require_array(member(query.body, "b"), "\"b\"", "face.array");
-  const auto& occ = require_array(member(query.body, "occluders"), "\"occluders\"", "occluders.array");
+  const auto& occ = read_occluders_member(query.body);
   if (a.empty()) throw Error("face.too_few_points", "face a has no points");
   const std::size_t dimension = read_dimension(a[0], "face a point 0");
   return with_kernel_and_dimension(query.kernel, dimension,

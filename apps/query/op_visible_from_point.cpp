@@ -57,7 +57,7 @@ nlohmann::json from_point(const nlohmann::json& point, const nlohmann::json& fac
 nlohmann::json answer_visible_from_point(const Query& query) {
   const auto& point = require_array(member(query.body, "point"), "\"point\"", "point.array");
   const auto& face = require_array(member(query.body, "face"), "\"face\"", "face.array");
-  const auto& occ = require_array(member(query.body, "occluders"), "\"occluders\"", "occluders.array");
+  const auto& occ = read_occluders_member(query.body);
   const std::size_t dimension = read_dimension(point, "point");
   return with_kernel_and_dimension(
       query.kernel, dimension, [&]<class K, std::size_t n>() { return from_point<K, n>(point, face, occ); });

@@ -1,5 +1,7 @@
 #include "query/parse_line.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include "nvis/kernels/error.hpp"
@@ -9,51 +11,86 @@ namespace nvis::query {
 namespace {
 
 constexpr int number_overflow_id = 406;  // nlohmann's out_of_range.406
-const std::string out_of_range_marker = "nvis: number out of double range";
+const std::string refused_marker = "nvis: refused number";
 
-// A SAX visitor that only records where parsing stopped on an overflowing
-// number: the offset just past it and its text.
-class OverflowFinder final : public nlohmann::json_sax<nlohmann::json> {
- public:
-  std::optional<std::size_t> end;
-  std::string token;
-
-  bool null() override { return true; }
-  bool boolean(bool) override { return true; }
-  bool number_integer(number_integer_t) override { return true; }
-  bool number_unsigned(number_unsigned_t) override { return true; }
-  bool number_float(number_float_t, const string_t&) override { return true; }
-  bool string(string_t&) override { return true; }
-  bool binary(binary_t&) override { return true; }
-  bool start_object(std::size_t) override { return true; }
-  bool key(string_t&) override { return true; }
-  bool end_object() override { return true; }
-  bool start_array(std::size_t) override { return true; }
-  bool end_array() override { return true; }
-  bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception& e) override {
-    if (e.id == number_overflow_id) {
-      end = position;
-      token = last_token;
-    }
-    return false;
-  }
+// A number's place in the line: [begin, begin + size).
+struct Token {
+  std::size_t begin, size;
 };
 
-// The line with every overflowing number replaced by the marker, and the
-// first of them; nullopt when an overflow could not be located.
-std::optional<ParsedLine> parse_without_overflows(std::string text) {
-  std::optional<std::string> first;
-  while (true) {
-    OverflowFinder finder;
-    nlohmann::json::sax_parse(text, &finder);
-    if (!finder.end) break;
-    const std::size_t size = finder.token.size();
-    if (*finder.end < size || text.compare(*finder.end - size, size, finder.token) != 0) return std::nullopt;
-    if (!first) first = finder.token;
-    // Rebuilt rather than replace()d: GCC 12 warns falsely on that (PR 105329).
-    text = text.substr(0, *finder.end - size) + '"' + out_of_range_marker + '"' + text.substr(*finder.end);
+bool number_char(char c) {
+  return (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '+' || c == '-';
+}
+
+// f(token) for each number token of the line, in one pass: outside
+// strings, a run of number characters that starts with '-' or a digit. In
+// valid JSON these are exactly its numbers; invalid JSON fails to parse
+// whatever they are.
+template <class F>
+void for_each_number(const std::string& line, F&& f) {
+  bool in_string = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '-' || (c >= '0' && c <= '9')) {
+      std::size_t end = i + 1;
+      while (end < line.size() && number_char(line[end])) ++end;
+      f(Token{i, end - i});
+      i = end - 1;
+    }
   }
+}
+
+bool has_long_number(const std::string& line) {
+  bool found = false;
+  for_each_number(line, [&found](const Token& t) { found = found || t.size > max_number_chars; });
+  return found;
+}
+
+// Is the token a number nlohmann refuses as out of the double range? It
+// converts with strtod and refuses an infinite result; so does this.
+bool overflows(const std::string& line, const Token& t) {
+  const std::string text = line.substr(t.begin, t.size);
+  return std::isinf(std::strtod(text.c_str(), nullptr));
+}
+
+// The rule a number token breaks, if any.
+const char* refusal(const std::string& line, const Token& t) {
+  if (t.size > max_number_chars) return "number.too_long";
+  if (overflows(line, t)) return "number.range";
+  return nullptr;
+}
+
+std::string refusal_message(const std::string& rule, const std::string& token) {
+  if (rule == "number.range") return "the number " + token + " is outside the double range";
+  return "the number " + token.substr(0, 24) + "... has " + std::to_string(token.size()) +
+         " characters, more than the " + std::to_string(max_number_chars) +
+         " allowed (every double has an exact decimal form of at most 1,077)";
+}
+
+// The line with every refused number replaced by the marker string, built
+// in one pass and parsed once (it was parsed again per number: a line of
+// 20,000 out-of-range numbers took 48 s); nullopt when none is refused.
+std::optional<ParsedLine> parse_with_refusals(const std::string& line) {
+  std::string text;
+  std::optional<RefusedNumber> first;
+  std::size_t copied = 0;
+  for_each_number(line, [&](const Token& t) {
+    const char* rule = refusal(line, t);
+    if (!rule) return;
+    if (!first) first = RefusedNumber{rule, refusal_message(rule, line.substr(t.begin, t.size))};
+    text.append(line, copied, t.begin - copied);
+    text += '"' + refused_marker + '"';
+    copied = t.begin + t.size;
+  });
   if (!first) return std::nullopt;
+  text.append(line, copied, std::string::npos);
   return ParsedLine{nlohmann::json::parse(text, nullptr, false), first};
 }
 
@@ -67,11 +104,16 @@ Error not_json(const std::string& line, const nlohmann::json::exception& e) {
 }  // namespace
 
 ParsedLine parse_line(const std::string& line) {
+  if (line.size() > max_line_bytes)
+    throw Error("line.too_long",
+                "the line is longer than the " + std::to_string(max_line_bytes) + " bytes allowed");
+  if (has_long_number(line))
+    if (auto refused = parse_with_refusals(line)) return *std::move(refused);
   try {
     return ParsedLine{nlohmann::json::parse(line), std::nullopt};
   } catch (const nlohmann::json::out_of_range& e) {
     if (e.id != number_overflow_id) throw not_json(line, e);
-    if (auto repaired = parse_without_overflows(line)) return *std::move(repaired);
+    if (auto refused = parse_with_refusals(line)) return *std::move(refused);
     throw Error("number.range", "the line has a number outside the double range");
   } catch (const nlohmann::json::exception& e) {
     throw not_json(line, e);
@@ -83,7 +125,7 @@ bool is_as_sent(const nlohmann::json& value) {
   while (!pending.empty()) {
     const nlohmann::json* v = pending.back();
     pending.pop_back();
-    if (v->is_string() && v->get_ref<const std::string&>() == out_of_range_marker) return false;
+    if (v->is_string() && v->get_ref<const std::string&>() == refused_marker) return false;
     if (v->is_structured())
       for (const auto& child : *v) pending.push_back(&child);
   }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "query/limits.hpp"
+
 namespace nvis::query {
 
 const nlohmann::json& member(const nlohmann::json& query, const char* key) {
@@ -37,6 +39,14 @@ std::size_t read_dimension(const nlohmann::json& point, const std::string& what)
 
 const nlohmann::json& read_line_member(const nlohmann::json& query) {
   return require_array(member(query, "line"), "\"line\"", "line.two_points", 2);
+}
+
+const nlohmann::json& read_occluders_member(const nlohmann::json& query) {
+  const auto& occ = require_array(member(query, "occluders"), "\"occluders\"", "occluders.array");
+  if (occ.size() > max_occluders)
+    throw Error("query.too_many_occluders", "a query may have at most " + std::to_string(max_occluders) +
+                                                " occluders, got " + std::to_string(occ.size()));
+  return occ;
 }
 
 }  // namespace nvis::query

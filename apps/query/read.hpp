@@ -59,4 +59,8 @@ std::array<Point<n>, 2> read_line(const nlohmann::json& line) {
 // The "line" member: an array of two points (rule line.two_points).
 const nlohmann::json& read_line_member(const nlohmann::json& query);
 
+// The "occluders" member: an array (rule occluders.array) of at most
+// max_occluders elements (query.too_many_occluders).
+const nlohmann::json& read_occluders_member(const nlohmann::json& query);
+
 }  // namespace nvis::query

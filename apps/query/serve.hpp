@@ -9,6 +9,6 @@
 namespace nvis::query {
 
 // False when reading or writing failed (the command then exits non-zero).
-bool serve(std::istream& in, std::ostream& out, Kernel default_kernel);
+bool serve(std::istream& in, std::ostream& out, const Defaults& defaults);
 
 }  // namespace nvis::query

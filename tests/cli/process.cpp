@@ -9,6 +9,7 @@
 #include <spawn.h>
 #include <sstream>
 #include <stdexcept>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -35,10 +36,15 @@ pid_t spawn(const std::vector<std::string>& args, posix_spawn_file_actions_t& ac
   return pid;
 }
 
-int exit_code_of(pid_t pid) {
+int exit_code_of(pid_t pid, double* cpu_seconds = nullptr) {
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
+  rusage usage{};
+  while (wait4(pid, &status, 0, &usage) < 0)
     if (errno != EINTR) return -1;
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  if (cpu_seconds) *cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -71,7 +77,9 @@ RunResult run_nvis(const std::vector<std::string>& args, const std::string& inpu
   posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   const pid_t pid = spawn(args, actions);
   posix_spawn_file_actions_destroy(&actions);
-  RunResult result{exit_code_of(pid), slurp(out), slurp(err)};
+  double cpu = 0;
+  const int code = exit_code_of(pid, &cpu);
+  RunResult result{code, slurp(out), slurp(err), cpu};
   for (const auto& f : {in, out, err}) std::remove(f.c_str());
   rmdir(dir.c_str());
   return result;

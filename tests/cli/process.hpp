@@ -13,6 +13,7 @@ struct RunResult {
   int exit_code;  // -1 when the program did not exit normally
   std::string output;
   std::string errors;
+  double cpu_seconds = 0;  // the program's user and system CPU time
 };
 
 // Runs NVIS_PROGRAM with `args`, `input` on its standard input; its standard

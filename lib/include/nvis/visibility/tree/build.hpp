@@ -18,6 +18,7 @@ Face<n> named_face(const std::vector<Point<n>>& pts, const std::string& what) {
   try {
     return make_face<K, n>(pts);
   } catch (const Error& e) {
+    if (e.rule() == "limit.exceeded") throw;  // the query's limit, not this face's fault
     throw Error(e.rule(), what + ": " + e.what());
   }
 }
