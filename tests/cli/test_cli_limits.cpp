@@ -248,6 +248,22 @@ TEST_CASE("a line of 100,000 out-of-range numbers is refused quickly") {
   CHECK(r.cpu_seconds < 2 * slowdown);
 }
 
+TEST_CASE("refused numbers are found in one pass that skips strings") {
+  const std::string digits(5000, '1');
+  const Answers r = ask({
+      R"({"op":"side","id":"1e999","line":[[0,0],[1,0]],"flat":[[0,-2e999]]})",
+      R"({"op":"side","id":"a\"1e999","line":[[0,0],[1,0]],"flat":[[0,1]]})",
+      R"({"op":"side","id":")" + digits + R"(","line":[[0,0],[1,0]],"flat":[[3e400,-1e999]]})",
+  });
+  CHECK(r.lines[0] == json{{"error", "the number -2e999 is outside the double range"},
+                           {"id", "1e999"},
+                           {"op", "side"},
+                           {"rule", "number.range"}});
+  CHECK(r.lines[1] == json{{"id", "a\"1e999"}, {"sign", 1}});
+  CHECK(r.lines[2]["id"] == digits);  // a long string is not a long number
+  CHECK(r.lines[2]["error"].get<std::string>().find("3e400") != std::string::npos);
+}
+
 TEST_CASE("a number of too many characters is refused, with the id echoed") {
   const std::string digits(5000, '7');
   const Answers r =
