@@ -29,11 +29,11 @@ double unit(std::uint64_t& state) {
   return static_cast<double>(state >> 11) * 0x1p-53;
 }
 
-// A random 4-simplex of the 5-space in x_5 = h: two of them have a minimal
-// polytope of tens of thousands of facets, seconds of work.
-std::vector<Point<5>> simplex5(std::uint64_t& state, double h) {
+// k random points of x_5 = h: two 4-polytopes of 7 vertices have a minimal
+// polytope whose hull alone takes minutes.
+std::vector<Point<5>> face5(std::uint64_t& state, int k, double h) {
   std::vector<Point<5>> f;
-  for (int i = 0; i < 5; ++i) f.push_back({unit(state), unit(state), unit(state), unit(state), h});
+  for (int i = 0; i < k; ++i) f.push_back({unit(state), unit(state), unit(state), unit(state), h});
   return f;
 }
 
@@ -122,7 +122,7 @@ TEST_CASE("the library's work is counted deterministically, and a work limit is 
 
 TEST_CASE("a CPU-time limit stops a long hull promptly") {
   std::uint64_t state = 1;
-  const auto A = make_face<Filtered, 5>(simplex5(state, 0)), B = make_face<Filtered, 5>(simplex5(state, 1));
+  const auto A = make_face<Filtered, 5>(face5(state, 7, 0)), B = make_face<Filtered, 5>(face5(state, 7, 1));
   const double limit = 0.1;
   Budget b;
   b.limit_cpu_seconds(limit);

@@ -25,20 +25,20 @@ double unit(std::uint64_t& state) {
   return static_cast<double>(state >> 11) * 0x1p-53;
 }
 
-// A random 4-simplex of the 5-space in the hyperplane x_5 = h.
-json simplex5(std::uint64_t& state, double h) {
+// k random points of the hyperplane x_5 = h of the 5-space: a 4-polytope.
+json face5(std::uint64_t& state, int k, double h) {
   json face = json::array();
-  for (int i = 0; i < 5; ++i) face.push_back({unit(state), unit(state), unit(state), unit(state), h});
+  for (int i = 0; i < k; ++i) face.push_back({unit(state), unit(state), unit(state), unit(state), h});
   return face;
 }
 
-// The minimal polytope of two random 4-simplices of the 5-space: its hull
-// has tens of thousands of facets and its face lattice takes seconds more,
-// far beyond the limits below.
+// The minimal polytope of two random 4-polytopes of 7 vertices in the
+// 5-space: its hull alone (49 generators in 15 dimensions) runs for minutes,
+// far beyond the limits below, whatever its face lattice costs.
 json slow_query(std::uint64_t seed) {
   std::uint64_t state = seed;
-  const json a = simplex5(state, 0);
-  return {{"op", "minimal_polytope"}, {"a", a}, {"b", simplex5(state, 1)}};
+  const json a = face5(state, 7, 0);
+  return {{"op", "minimal_polytope"}, {"a", a}, {"b", face5(state, 7, 1)}};
 }
 
 const json fast_query = side_query({0, 0}, {1, 0}, {{0, 1}});
