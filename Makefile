@@ -15,8 +15,10 @@ deps:
 # BENCH=ON also builds the benchmarks (make bench); the test and demo builds
 # leave them out, which keeps make test well inside its time budget.
 BENCH ?= OFF
-# Warnings are errors in nvis's own targets (make test is what CI runs);
-# WERROR=OFF builds through them.
+# Warnings are errors in nvis's own Release targets (make test is what CI
+# runs); WERROR=OFF builds through them. The sanitizer tree compiles the
+# same sources at -O0, where GCC's flow-based warnings do not run, so it
+# adds no check and keeps the flag off.
 WERROR ?= ON
 
 build: deps
@@ -28,7 +30,7 @@ build: deps
 # build of the suite costs less than with full debug information.
 asan: deps
 	@mkdir -p build
-	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF -DNVIS_WERROR=$(WERROR) > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
+	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF -DNVIS_WERROR=OFF > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
 	@cmake --build $(ASAN) -j$(JOBS)
 
 test-release: build

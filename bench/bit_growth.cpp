@@ -13,6 +13,7 @@
 //
 // CSV on stdout (or to the file given as the first argument):
 //   n,chain,step,vertices,max_bits,mean_bits,input_bits,bound_bits
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -81,9 +82,19 @@ void dimension(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"nvis-bit-growth: bit length of exact vertices along chains of splits"};
+  std::string csv;
+  app.add_option("csv", csv, "CSV file to write (default: standard output)");
+  CLI11_PARSE(app, argc, argv);
   std::ofstream file;
-  if (argc > 1) file.open(argv[1]);
-  std::ostream& out = argc > 1 ? static_cast<std::ostream&>(file) : std::cout;
+  if (!csv.empty()) {
+    file.open(csv);
+    if (!file) {
+      std::fprintf(stderr, "nvis-bit-growth: cannot write %s\n", csv.c_str());
+      return 1;
+    }
+  }
+  std::ostream& out = csv.empty() ? std::cout : static_cast<std::ostream&>(file);
   out << "n,chain,step,vertices,max_bits,mean_bits,input_bits,bound_bits\n";
   const std::size_t max_n = gen::env_u64("NVIS_MAX_N", 5);
   dimension<2>(out);

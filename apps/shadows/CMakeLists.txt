@@ -30,6 +30,7 @@ target_link_libraries(nvis_cli PRIVATE nvis_shadows)
 # next to the scene files, where scenes/default.json expects it.
 set(NVIS_DEFAULT_MESH ${PROJECT_SOURCE_DIR}/scenes/default/lattice.obj)
 add_executable(nvis_make_scenes make_scenes.cpp)
+target_link_libraries(nvis_make_scenes PRIVATE CLI11::CLI11)
 nvis_warnings(nvis_make_scenes)
 add_custom_command(OUTPUT ${NVIS_DEFAULT_MESH}
                    COMMAND nvis_make_scenes ${NVIS_DEFAULT_MESH}
@@ -42,7 +43,7 @@ add_custom_target(nvis_scenes ALL DEPENDS ${NVIS_DEFAULT_MESH})
 # its ground are made with the build; the larger meshes on demand
 # (target nvis_real_meshes, which the shadows table builds).
 add_executable(nvis_make_meshes make_meshes.cpp)
-target_link_libraries(nvis_make_meshes PRIVATE CGAL::CGAL)
+target_link_libraries(nvis_make_meshes PRIVATE CGAL::CGAL CLI11::CLI11)
 nvis_warnings(nvis_make_meshes)
 set(NVIS_SCENES ${PROJECT_SOURCE_DIR}/scenes)
 set(NVIS_MESH_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/meshes.sh)
@@ -64,5 +65,5 @@ nvis_warnings(nvis_shadows_standalone)
 # Node counts with and without the builder's economies (docs/visibility.md).
 add_executable(nvis_node_counts EXCLUDE_FROM_ALL node_counts.cpp)
 set_target_properties(nvis_node_counts PROPERTIES OUTPUT_NAME nvis-node-counts RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(nvis_node_counts PRIVATE nvis_shadows)
+target_link_libraries(nvis_node_counts PRIVATE nvis_shadows CLI11::CLI11)
 nvis_warnings(nvis_node_counts)

@@ -16,6 +16,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -76,37 +77,47 @@ bool write(const Mesh& m, const std::string& file) {
   return finish(tmp, file);
 }
 
-int usage() {
-  std::cerr
-      << "usage: nvis_make_meshes ground OUT.obj N HALF | loop IN OUT.off | decimate IN OUT.off FACES\n";
-  return 2;
+// Loop subdivision (once) or edge-collapse decimation to `faces` faces.
+int transform(const std::string& in, const std::string& out, bool loop, std::size_t faces) {
+  Mesh m;
+  if (!read(in, m)) return 1;
+  if (loop) {
+    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(1));
+  } else {
+    namespace SMS = CGAL::Surface_mesh_simplification;
+    // CGAL 5.5 stops on an edge count: a closed triangle mesh has 3F/2 edges.
+    SMS::edge_collapse(m, SMS::Count_stop_predicate<Mesh>(faces * 3 / 2));
+    m.collect_garbage();
+  }
+  if (!write(m, out)) {
+    std::cerr << "nvis_make_meshes: cannot write " << out << "\n";
+    return 1;
+  }
+  std::cout << "wrote " << out << ": " << m.number_of_faces() << " faces\n";
+  return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 4) return usage();
-  const std::string cmd = argv[1];
-  if (cmd == "ground" && argc == 5)
-    return write_ground(argv[2], std::atoi(argv[3]), std::atof(argv[4])) ? 0 : 1;
-  Mesh m;
-  if ((cmd == "loop" && argc == 4) || (cmd == "decimate" && argc == 5)) {
-    if (!read(argv[2], m)) return 1;
-  } else {
-    return usage();
+  CLI::App app{"nvis_make_meshes: the real-mesh scenes' grounds and derived meshes"};
+  app.require_subcommand(1);
+  std::string in, out;
+  int tiles = 0;
+  double half = 0;
+  std::size_t faces = 0;
+  auto* ground = app.add_subcommand("ground", "a square ground of N x N tiles, HALF its half width");
+  ground->add_option("out", out, "OBJ file")->required();
+  ground->add_option("tiles", tiles, "tiles per side")->required()->check(CLI::Range(1, 4096));
+  ground->add_option("half", half, "half width")->required()->check(CLI::PositiveNumber);
+  auto* loop = app.add_subcommand("loop", "one step of Loop subdivision");
+  auto* decimate = app.add_subcommand("decimate", "edge-collapse decimation to FACES faces");
+  for (auto* c : {loop, decimate}) {
+    c->add_option("in", in, "input mesh")->required();
+    c->add_option("out", out, "OFF file")->required();
   }
-  if (cmd == "loop") {
-    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(1));
-  } else {
-    namespace SMS = CGAL::Surface_mesh_simplification;
-    // CGAL 5.5 stops on an edge count: a closed triangle mesh has 3F/2 edges.
-    SMS::edge_collapse(m, SMS::Count_stop_predicate<Mesh>(std::size_t(std::atol(argv[4])) * 3 / 2));
-    m.collect_garbage();
-  }
-  if (!write(m, argv[3])) {
-    std::cerr << "nvis_make_meshes: cannot write " << argv[3] << "\n";
-    return 1;
-  }
-  std::cout << "wrote " << argv[3] << ": " << m.number_of_faces() << " faces\n";
-  return 0;
+  decimate->add_option("faces", faces, "faces to keep")->required()->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  if (ground->parsed()) return write_ground(out, tiles, half) ? 0 : 1;
+  return transform(in, out, loop->parsed(), faces);
 }

@@ -6,6 +6,7 @@
 // other. Deterministic: the same file every time.
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -56,13 +57,15 @@ void column(Obj& o, double cx, double cz, double r, double y0, double y1, int si
   }
 }
 
-constexpr int kNodes = 13;          // roof nodes per side
-constexpr double kSpacing = 0.9;    // between node centres
-constexpr double kNode = 0.15;      // node half-width
-constexpr double kBeam = 0.08;      // beam half-width
+constexpr int kNodes = 13;        // roof nodes per side
+constexpr double kSpacing = 0.9;  // between node centres
+constexpr double kNode = 0.15;    // node half-width
+constexpr double kBeam = 0.08;    // beam half-width
 constexpr double kRoof0 = 2.0, kRoof1 = 2.3;
 
-double node_x(int i) { return (i - kNodes / 2) * kSpacing; }
+double node_x(int i) {
+  return (i - kNodes / 2) * kSpacing;
+}
 
 void roof(Obj& o) {
   const double ym = 0.5 * (kRoof0 + kRoof1);
@@ -99,7 +102,8 @@ bool write(const Obj& o, const std::string& file) {
   const std::string tmp = file + ".part" + std::to_string(getpid());
   {
     std::ofstream out(tmp);
-    out << "# nvis default scene: roof lattice on columns over a tiled ground (apps/shadows/make_scenes.cpp)\n";
+    out << "# nvis default scene: roof lattice on columns over a tiled ground "
+           "(apps/shadows/make_scenes.cpp)\n";
     char line[128];
     for (const auto& v : o.vertices) {
       std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", v[0], v[1], v[2]);
@@ -119,19 +123,19 @@ bool write(const Obj& o, const std::string& file) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: nvis_make_scenes OUT.obj\n";
-    return 2;
-  }
+  CLI::App app{"nvis_make_scenes: the default scene's procedural lattice"};
+  std::string out;
+  app.add_option("out", out, "OBJ file to write")->required();
+  CLI11_PARSE(app, argc, argv);
   Obj o;
   ground(o);
   roof(o);
   columns(o);
-  std::filesystem::create_directories(std::filesystem::path(argv[1]).parent_path());
-  if (!write(o, argv[1])) {
-    std::cerr << "nvis_make_scenes: cannot write " << argv[1] << "\n";
+  std::filesystem::create_directories(std::filesystem::path(out).parent_path());
+  if (!write(o, out)) {
+    std::cerr << "nvis_make_scenes: cannot write " << out << "\n";
     return 1;
   }
-  std::cout << "wrote " << argv[1] << ": " << o.faces.size() << " polygons\n";
+  std::cout << "wrote " << out << ": " << o.faces.size() << " polygons\n";
   return 0;
 }

@@ -5,6 +5,7 @@
 // without pruning"). Candidates are the faces whose boxes meet the shaft's
 // box (occluder_index.hpp), without the shaft-plane prefilter, so that
 // "cull off" shows what the visibility layer's own culling saves.
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -41,12 +42,15 @@ std::vector<shadows::Points3> box_candidates(const scene::Scene& s, const shadow
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: nvis-node-counts SCENE.json STRIDE\n");
-    return 2;
-  }
-  const scene::Scene s = scene::load_scene(argv[1]);
-  const std::size_t stride = std::max(1, std::atoi(argv[2]));
+  CLI::App app{"nvis-node-counts: BSP inner nodes with and without each of the builder's economies"};
+  std::string file;
+  std::size_t stride = 1;
+  app.add_option("scene", file, "scene file")->required();
+  app.add_option("stride", stride, "build every STRIDE-th (light, receiver) pair")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  const scene::Scene s = scene::load_scene(file);
   const shadows::OccluderIndex index(s.faces);
   const Row rows[] = {{"all on", {}},
                       {"cull off", {false, true, true, true}},

@@ -19,6 +19,7 @@
 // kernel stopped because its polytope outgrew Exact's (chains.hpp), which
 // count as mismatches; tests chainL start from the minimal polytope, nonminL
 // from the non-minimal one, on the same L splits).
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -231,9 +232,17 @@ void dimension() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"nvis-stability: each kernel's failures and cost against the degeneracy scale"};
+  std::string csv;
+  app.add_option("csv", csv, "CSV file to write (default: standard output)");
+  CLI11_PARSE(app, argc, argv);
   std::ofstream file;
-  if (argc > 1) {
-    file.open(argv[1]);
+  if (!csv.empty()) {
+    file.open(csv);
+    if (!file) {
+      std::fprintf(stderr, "nvis-stability: cannot write %s\n", csv.c_str());
+      return 1;
+    }
     out_csv = &file;
   }
   *out_csv << "n,kernel,log2_scale,test,cases,failures,mismatches,ns_per_op,mean_vertices,stopped\n";

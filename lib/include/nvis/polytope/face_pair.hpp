@@ -24,9 +24,12 @@ enum class Configuration { Regular, Boundary, Interior };
 
 constexpr std::string_view to_string(Configuration c) {
   switch (c) {
-    case Configuration::Regular: return "regular";
-    case Configuration::Boundary: return "boundary";
-    case Configuration::Interior: return "interior";
+    case Configuration::Regular:
+      return "regular";
+    case Configuration::Boundary:
+      return "boundary";
+    case Configuration::Interior:
+      return "interior";
   }
   return "?";
 }
@@ -54,20 +57,23 @@ HVec<K, n> hyperplane_covector(const Face<n>& f) {
   });
 }
 
+// A homogeneous point as a kernel vector.
+template <class K, std::size_t n>
+HVec<K, n> hpoint_vec(const HPoint<n>& h) {
+  return K::template make_vec<n + 1>([h](auto tag) {
+    using T = typename decltype(tag)::type;
+    std::array<T, n + 1> v;
+    for (std::size_t i = 0; i <= n; ++i) v[i] = T(h[i]);
+    return v;
+  });
+}
+
 // The face's vertices (x, 1) as kernel vectors: positive multiples of the
 // points, which keeps every line a ^ b oriented from a to b.
 template <class K, std::size_t n>
 std::vector<HVec<K, n>> vertex_vecs(const Face<n>& f) {
   std::vector<HVec<K, n>> out;
-  for (const auto& p : f.vertices) {
-    const HPoint<n> h = homogeneous<n>(p);
-    out.push_back(K::template make_vec<n + 1>([h](auto tag) {
-      using T = typename decltype(tag)::type;
-      std::array<T, n + 1> v;
-      for (std::size_t i = 0; i <= n; ++i) v[i] = T(h[i]);
-      return v;
-    }));
-  }
+  for (const auto& p : f.vertices) out.push_back(hpoint_vec<K, n>(homogeneous<n>(p)));
   return out;
 }
 
@@ -100,14 +106,20 @@ struct FacePair {
 
 template <class K, std::size_t n>
 FacePair<K, n> classify(const Face<n>& A, const Face<n>& B) {
-  FacePair<K, n> p{vertex_vecs<K, n>(A), vertex_vecs<K, n>(B), hyperplane_covector<K, n>(A),
-                   hyperplane_covector<K, n>(B), {}, {}, Configuration::Regular};
+  FacePair<K, n> p{vertex_vecs<K, n>(A),
+                   vertex_vecs<K, n>(B),
+                   hyperplane_covector<K, n>(A),
+                   hyperplane_covector<K, n>(B),
+                   {},
+                   {},
+                   Configuration::Regular};
   p.b_against_ha = sides_of<K, n + 1>(p.ha, p.b);
   p.a_against_hb = sides_of<K, n + 1>(p.hb, p.a);
   // B spans a hyperplane, so all of B on H_A means H_B = H_A.
   if (!p.b_against_ha.positive && !p.b_against_ha.negative)
-    throw Error("faces.coplanar", "the two faces lie in the same hyperplane, so no line stabs both (Theorem 3 excludes "
-                                  "lines in a face's hyperplane)");
+    throw Error("faces.coplanar",
+                "the two faces lie in the same hyperplane, so no line stabs both (Theorem 3 excludes "
+                "lines in a face's hyperplane)");
   if (p.b_against_ha.cuts() || p.a_against_hb.cuts())
     p.configuration = Configuration::Interior;
   else if (p.b_against_ha.touches() || p.a_against_hb.touches())

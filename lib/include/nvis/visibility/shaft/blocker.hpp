@@ -41,16 +41,6 @@ struct AdmittedBlocker {
 
 namespace detail {
 
-template <class K, std::size_t n>
-HVec<K, n> hpoint_vec(const HPoint<n>& h) {
-  return K::template make_vec<n + 1>([h](auto tag) {
-    using T = typename decltype(tag)::type;
-    std::array<T, n + 1> v;
-    for (std::size_t i = 0; i <= n; ++i) v[i] = T(h[i]);
-    return v;
-  });
-}
-
 // The closed part of conv(pts) where h >= 0, as a point set whose hull it
 // is; nullopt when no point is strictly positive (no relative interior).
 template <class K, std::size_t n>
@@ -107,7 +97,7 @@ std::optional<Blocker<K, n>> make_blocker(const Shaft<K, n>& shaft, const ShaftP
     out.ids.push_back(static_cast<std::uint32_t>(k));
   }
   const HVec<K, n> omega = hyperplane_covector<K, n>(O);
-  const int og = to_int(K::sign_dot(omega, detail::hpoint_vec<K, n>(g)));
+  const int og = to_int(K::sign_dot(omega, hpoint_vec<K, n>(g)));
   const HVec<K, n>* wedge[2] = {&wa, &wb};
   for (std::size_t c = 0; c < 2; ++c) {
     if (!sides_of<K, n + 1>(*wedge[c], verts).negative) continue;  // the wedge does not cut O

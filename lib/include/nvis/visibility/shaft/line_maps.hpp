@@ -96,13 +96,7 @@ HVec<K, n> meet_point(const LineVec<K, n>& l, const HVec<K, n>& alpha) {
 // The homogeneous point (p, 1) as a kernel vector.
 template <class K, std::size_t n>
 HVec<K, n> point_vec(const Point<n>& p) {
-  const HPoint<n> h = homogeneous<n>(p);
-  return K::template make_vec<n + 1>([h](auto tag) {
-    using T = typename decltype(tag)::type;
-    std::array<T, n + 1> v;
-    for (std::size_t i = 0; i <= n; ++i) v[i] = T(h[i]);
-    return v;
-  });
+  return hpoint_vec<K, n>(homogeneous<n>(p));
 }
 
 // The nearest doubles of a kernel vector (after a common power-of-two

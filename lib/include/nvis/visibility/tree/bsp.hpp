@@ -31,6 +31,24 @@ struct BspNode {
   bool leaf() const { return plane < 0; }
 };
 
+// f(id) for every leaf below `root`, positive sides first, without
+// recursion (trees of long insertion chains are deep).
+template <class F>
+void for_each_leaf_below(const std::vector<BspNode>& nodes, std::uint32_t root, F&& f) {
+  std::vector<std::uint32_t> stack{root};
+  while (!stack.empty()) {
+    const std::uint32_t id = stack.back();
+    stack.pop_back();
+    const BspNode& node = nodes[id];
+    if (node.leaf()) {
+      f(id);
+      continue;
+    }
+    stack.push_back(node.neg);
+    stack.push_back(node.pos);
+  }
+}
+
 struct PlaneSource {
   std::uint32_t piece = 0, occluder = 0, flat = 0;
 };

@@ -36,18 +36,9 @@ void rebuild_cells(VisibilityStructure<K, n>& s) {
 // Visit every labelled leaf of piece p with its cell: f(node id, cell).
 template <class K, std::size_t n, class F>
 void for_each_leaf(const VisibilityStructure<K, n>& s, std::size_t p, F&& f) {
-  std::vector<std::uint32_t> stack{s.roots[p]};
-  while (!stack.empty()) {
-    const std::uint32_t id = stack.back();
-    stack.pop_back();
-    const BspNode& node = s.nodes[id];
-    if (!node.leaf()) {
-      stack.push_back(node.neg);
-      stack.push_back(node.pos);
-    } else if (node.label != Label::Empty && s.cells[id]) {
-      f(id, *s.cells[id]);
-    }
-  }
+  for_each_leaf_below(s.nodes, s.roots[p], [&](std::uint32_t id) {
+    if (s.nodes[id].label != Label::Empty && s.cells[id]) f(id, *s.cells[id]);
+  });
 }
 
 }  // namespace nvis

@@ -146,18 +146,10 @@ void readmit_blockers(VisibilityStructure<K, n>& s) {
   BuildStats stats;
   s.blockers = admitted_per_piece<K, n>(s, stats);
   for (std::size_t p = 0; p < s.roots.size(); ++p) {
-    std::vector<std::uint32_t> stack{s.roots[p]};
-    while (!stack.empty()) {
-      const std::uint32_t id = stack.back();
-      stack.pop_back();
-      const BspNode& node = s.nodes[id];
-      if (!node.leaf()) {
-        stack.push_back(node.pos);
-        stack.push_back(node.neg);
-      } else if (s.is_pending(id) && s.pending[id] >= s.blockers[p].size()) {
+    for_each_leaf_below(s.nodes, s.roots[p], [&](std::uint32_t id) {
+      if (s.is_pending(id) && s.pending[id] >= s.blockers[p].size())
         bytes::Reader::damaged("a pending leaf names a blocker its piece does not have");
-      }
-    }
+    });
   }
 }
 
