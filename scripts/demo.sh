@@ -58,3 +58,4 @@ answers="$root/out/demo/answers.jsonl"
 queries=$(wc -l < "$input")
 errors=$(grep -c '"error"' "$answers" || true)
 echo "demo: nvis query answered $queries queries of examples/queries.jsonl ($errors of them deliberate errors): $answers"
+echo "demo: Python: /usr/bin/python3 -m venv --system-site-packages venv && venv/bin/pip install --no-build-isolation ./python, then import nvis (docs/python.md)"

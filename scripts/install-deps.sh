@@ -15,6 +15,8 @@ packages=(
   libeigen3-dev
   clang-14 libclang-rt-14-dev
   gnuplot-nox jq
+  python3-dev python3-venv python3-setuptools python3-wheel python3-pip pybind11-dev python3-pybind11
+  python3-numpy python3-hypothesis python3-pytest python3-matplotlib
 )
 
 missing=()

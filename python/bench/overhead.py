@@ -1,0 +1,122 @@
+"""Per-call overhead of the bindings against the C++ call (docs/python.md).
+
+Writes the inputs to a JSON file, runs the C++ loop on them
+(nvis_py_overhead, built with `cmake --build BUILD --target
+nvis_py_overhead`), times the same calls from Python, and prints a Markdown
+table of medians over the runs, with the ratios of this one run:
+
+    python3 python/bench/overhead.py BUILD/python/nvis_py_overhead_path
+"""
+import json
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+import nvis
+
+RUNS = 21
+REPEAT = 20
+
+
+def side_inputs(rng, m=500):
+    lines = rng.uniform(-4, 4, size=(m, 2, 3))
+    flats = rng.uniform(-4, 4, size=(m, 2, 3))
+    return lines, flats
+
+
+def visible_scene(rng):
+    """A and B facing squares, 10 small triangles between them (partial)."""
+    a = [[0, 0, 0], [4, 0, 0], [4, 4, 0], [0, 4, 0]]
+    b = [[0, 0, 4], [4, 0, 4], [4, 4, 4], [0, 4, 4]]
+    occ = []
+    for _ in range(10):
+        x, y, z = rng.uniform(0, 3.5), rng.uniform(0, 3.5), rng.uniform(1, 3)
+        occ.append([[x, y, z], [x + 0.5, y, z], [x, y + 0.5, z]])
+    return a, b, occ
+
+
+def median_ns(f, calls, runs=RUNS):
+    per_call = []
+    for _ in range(runs):
+        t0 = time.perf_counter_ns()
+        f()
+        per_call.append((time.perf_counter_ns() - t0) / calls)
+    return statistics.median(per_call)
+
+
+def python_times(lines, flats, scene):
+    cases = [(l.tolist(), f.tolist()) for l, f in zip(lines, flats)]
+    arrays = list(zip(lines, flats))
+    side = nvis.side
+
+    def lists():
+        for _ in range(REPEAT):
+            for l, f in cases:
+                side(l, f)
+
+    def numpy_rows():
+        for _ in range(REPEAT):
+            for l, f in arrays:
+                side(l, f)
+
+    def keywords():
+        for _ in range(REPEAT):
+            for l, f in cases:
+                side(line=l, flat=f, kernel="filtered")
+
+    def batch():
+        for _ in range(REPEAT):
+            nvis.side_many(lines, flats)
+
+    def empty_loop():
+        for _ in range(REPEAT):
+            for l, f in cases:
+                pass
+
+    calls = REPEAT * len(cases)
+    a, b, occ = scene
+    return {
+        "side_lists": median_ns(lists, calls),
+        "side_numpy": median_ns(numpy_rows, calls),
+        "side_keywords": median_ns(keywords, calls),
+        "side_many": median_ns(batch, calls),
+        "loop": median_ns(empty_loop, calls),
+        "visible": median_ns(lambda: nvis.visible(a=a, b=b, occluders=occ), 1),
+    }
+
+
+def main():
+    if len(sys.argv) != 2:
+        raise SystemExit(__doc__)
+    rng = np.random.default_rng(7)
+    lines, flats = side_inputs(rng)
+    scene = visible_scene(rng)
+    with tempfile.NamedTemporaryFile("w", suffix=".json") as f:
+        json.dump({"runs": RUNS, "repeat": REPEAT,
+                   "side": [{"line": l.tolist(), "flat": fl.tolist()} for l, fl in zip(lines, flats)],
+                   "visible": {"a": scene[0], "b": scene[1], "occluders": scene[2]}}, f)
+        f.flush()
+        cpp = json.loads(subprocess.run([sys.argv[1], f.name], check=True, capture_output=True,
+                                        text=True).stdout)
+    py = python_times(lines, flats, scene)
+    print(f"visibility of the scene: {nvis.visible(a=scene[0], b=scene[1], occluders=scene[2]).visibility}")
+    print("| call | C++ (median) | Python (median) | Python - C++ | ratio |")
+    print("| --- | ---: | ---: | ---: | ---: |")
+    side = cpp["side_ns"]
+    for name, key in [("side n=3, lists", "side_lists"), ("side n=3, NumPy rows", "side_numpy"),
+                      ("side n=3, keywords", "side_keywords"), ("side_many n=3, per case", "side_many")]:
+        print(f"| {name} | {side:.0f} ns | {py[key]:.0f} ns | {py[key] - side:.0f} ns | {py[key] / side:.2f} |")
+    print(f"| (empty Python loop, per case) | | {py['loop']:.0f} ns | | |")
+    for name, key in [("visible, 10 occluders (visibility<Filtered,3>)", "visible_ns"),
+                      ("visible, 10 occluders (the op, JSON in C++)", "visible_op_ns")]:
+        c = cpp[key]
+        print(f"| {name} | {c / 1e3:.1f} µs | {py['visible'] / 1e3:.1f} µs | {(py['visible'] - c) / 1e3:.1f} µs "
+              f"| {py['visible'] / c:.3f} |")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,203 @@
+// side and stabs bound directly (no JSON), one call and in batches. A single
+// call keeps the GIL: it takes well under a microsecond with Filtered, less
+// than releasing and retaking the lock would; the batches release it.
+#include <pybind11/numpy.h>
+
+#include "nvis/geometry/flat.hpp"
+#include "nvis/geometry/stabs.hpp"
+#include "nvis/instances.hpp"
+#include "query/dispatch.hpp"
+#include "read.hpp"
+
+namespace nvis::python {
+
+namespace py = pybind11;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+void check_distinct(const double* p, const double* q, std::size_t n, const std::string& where) {
+  for (std::size_t j = 0; j < n; ++j)
+    if (p[j] != q[j]) return;
+  throw Error("line.distinct_points",
+              where + "the line's two points coincide; a line needs two distinct points");
+}
+
+template <std::size_t n>
+HPoint<n> hpoint(const double* x) {
+  HPoint<n> h;
+  for (std::size_t j = 0; j < n; ++j) h[j] = x[j];
+  h[n] = 1.0;
+  return h;
+}
+
+template <class K, std::size_t n>
+int side_at(const double* line, const double* flat) {
+  Flat<n> f;
+  for (std::size_t i = 0; i + 1 < n; ++i) f.points[i] = hpoint<n>(flat + i * n);
+  return to_int(side<K, n>(hpoint<n>(line), hpoint<n>(line + n), f));
+}
+
+PointRows read_line(py::handle line) {
+  PointRows l = read_rows(line, {"line", "line.two_points", 2, 0});
+  check_distinct(l.xs.data(), l.xs.data() + l.n, l.n, "");
+  return l;
+}
+
+int side_py(py::handle line, py::handle flat, std::string_view kernel) {
+  const query::Kernel k = read_kernel(kernel);
+  const PointRows l = read_line(line);
+  const PointRows f = read_rows(flat, {"flat", "flat.count", l.n - 1, l.n});
+  return query::with_kernel_and_dimension(
+      k, l.n, [&]<class K, std::size_t n>() { return side_at<K, n>(l.xs.data(), f.xs.data()); });
+}
+
+template <std::size_t n>
+std::vector<Point<n>> points_of(const PointRows& r) {
+  std::vector<Point<n>> v(r.rows);
+  for (std::size_t i = 0; i < r.rows; ++i) v[i] = r.point<n>(i);
+  return v;
+}
+
+constexpr const char* stab_names[] = {"interior", "boundary", "miss", "in_plane"};
+
+const char* stabs_py(py::handle line, py::handle face, std::string_view kernel) {
+  const query::Kernel k = read_kernel(kernel);
+  const PointRows l = read_line(line);
+  const PointRows f = read_rows(face, {"face", "face.array", 0, l.n});
+  const Stab s = query::with_kernel_and_dimension(k, l.n, [&]<class K, std::size_t n>() {
+    return stabs<K, n>(l.point<n>(0), l.point<n>(1), make_face<K, n>(points_of<n>(f)));
+  });
+  return stab_names[static_cast<int>(s)];
+}
+
+// An array of m cases of `rows` points of the n-space, checked finite; a
+// single case (2-D) is broadcast to every case when `broadcast`.
+struct Batch {
+  Array a;
+  std::size_t m = 0, rows = 0, n = 0, stride = 0;
+};
+
+Batch read_batch(py::handle obj, const char* what, const char* rule, bool broadcast) {
+  Batch b{Array::ensure(obj)};
+  if (!b.a) {
+    PyErr_Clear();
+    throw Error("point.number", std::string(what) + " must be an array of numbers");
+  }
+  const bool single = broadcast && b.a.ndim() == 2;
+  if (b.a.ndim() != 3 && !single)
+    throw Error(rule,
+                std::string(what) + " must be an array of shape (m, k, n)" + (broadcast ? " or (k, n)" : ""));
+  const auto d = b.a.ndim();
+  b.m = single ? 1 : static_cast<std::size_t>(b.a.shape(0));
+  b.rows = static_cast<std::size_t>(b.a.shape(d - 2));
+  b.n = static_cast<std::size_t>(b.a.shape(d - 1));
+  b.stride = single ? 0 : b.rows * b.n;
+  if (b.n < 2 || b.n > 5)
+    throw Error("point.dimension", std::string(what) + " has points of " + std::to_string(b.n) +
+                                       " coordinates; nvis works in dimensions 2 to 5");
+  const double* x = b.a.data();
+  for (std::size_t k = 0; k < b.m * b.rows * b.n; ++k)
+    if (!std::isfinite(x[k]))
+      throw Error("number.range", std::string(what) + " case " + std::to_string(k / (b.rows * b.n)) +
+                                      " has a coordinate that is not a finite double");
+  return b;
+}
+
+Batch read_lines(py::handle lines) {
+  Batch l = read_batch(lines, "lines", "line.two_points", false);
+  if (l.rows != 2) throw Error("line.two_points", "lines must have shape (m, 2, n)");
+  for (std::size_t i = 0; i < l.m; ++i)
+    check_distinct(l.a.data() + i * l.stride, l.a.data() + i * l.stride + l.n, l.n,
+                   "case " + std::to_string(i) + ": ");
+  return l;
+}
+
+void check_cases(const Batch& l, const Batch& other, const char* what) {
+  if (other.n != l.n)
+    throw Error("point.mixed_dimensions",
+                std::string(what) + " and lines have points of different dimensions");
+  if (other.stride != 0 && other.m != l.m)
+    throw Error("batch.length", std::string(what) + " and lines have different numbers of cases");
+}
+
+py::array_t<std::int8_t> side_many_py(py::handle lines, py::handle flats, std::string_view kernel) {
+  const query::Kernel k = read_kernel(kernel);
+  const Batch l = read_lines(lines);
+  const Batch f = read_batch(flats, "flats", "flat.count", true);
+  check_cases(l, f, "flats");
+  if (f.rows != l.n - 1)
+    throw Error("flat.count", "a flat of the " + std::to_string(l.n) + "-space has n - 1 points");
+  py::array_t<std::int8_t> out(static_cast<py::ssize_t>(l.m));
+  std::int8_t* o = out.mutable_data();
+  const double *lx = l.a.data(), *fx = f.a.data();
+  py::gil_scoped_release release;
+  query::with_kernel_and_dimension(k, l.n, [&]<class K, std::size_t n>() {
+    for (std::size_t i = 0; i < l.m; ++i)
+      o[i] = static_cast<std::int8_t>(side_at<K, n>(lx + i * l.stride, fx + i * f.stride));
+    return 0;
+  });
+  return out;
+}
+
+template <std::size_t n>
+std::vector<Point<n>> case_points(const Batch& b, std::size_t i) {
+  std::vector<Point<n>> v(b.rows);
+  const double* x = b.a.data() + i * b.stride;
+  for (std::size_t r = 0; r < b.rows; ++r)
+    for (std::size_t j = 0; j < n; ++j) v[r][j] = x[r * n + j];
+  return v;
+}
+
+template <class K, std::size_t n>
+void stabs_loop(const Batch& l, const Batch& f, std::int8_t* o) {
+  std::optional<Face<n>> shared;
+  if (f.stride == 0) shared = make_face<K, n>(case_points<n>(f, 0));
+  for (std::size_t i = 0; i < l.m; ++i) {
+    const auto pq = case_points<n>(l, i);
+    try {
+      const Face<n> face = shared ? *shared : make_face<K, n>(case_points<n>(f, i));
+      o[i] = static_cast<std::int8_t>(stabs<K, n>(pq[0], pq[1], face));
+    } catch (const Error& e) {
+      throw Error(e.rule(), "case " + std::to_string(i) + ": " + e.what());
+    }
+  }
+}
+
+py::array_t<std::int8_t> stabs_many_py(py::handle lines, py::handle faces, std::string_view kernel) {
+  const query::Kernel k = read_kernel(kernel);
+  const Batch l = read_lines(lines);
+  const Batch f = read_batch(faces, "faces", "face.array", true);
+  check_cases(l, f, "faces");
+  py::array_t<std::int8_t> out(static_cast<py::ssize_t>(l.m));
+  std::int8_t* o = out.mutable_data();
+  py::gil_scoped_release release;
+  query::with_kernel_and_dimension(k, l.n, [&]<class K, std::size_t n>() {
+    stabs_loop<K, n>(l, f, o);
+    return 0;
+  });
+  return out;
+}
+
+}  // namespace
+
+void bind_predicates(py::module_& m) {
+  m.def("side", &side_py, py::arg("line"), py::arg("flat"), py::arg("kernel") = "filtered",
+        "The sign (-1, 0, 1) of det(P, Q, R1, ..., R(n-1)) in homogeneous form (protocol op `side`).");
+  m.def(
+      "stabs", &stabs_py, py::arg("line"), py::arg("face"), py::arg("kernel") = "filtered",
+      "Where the line PQ meets the convex face: 'interior', 'boundary', 'miss' or 'in_plane' (op `stabs`).");
+  m.def("side_many", &side_many_py, py::arg("lines"), py::arg("flats"), py::arg("kernel") = "filtered",
+        "side for m cases at once: lines (m, 2, n), flats (m, n-1, n) or one flat (n-1, n); an int8 array "
+        "(m,).");
+  m.def(
+      "stabs_many", &stabs_many_py, py::arg("lines"), py::arg("faces"), py::arg("kernel") = "filtered",
+      "stabs for m cases: lines (m, 2, n), faces (m, k, n) or one face (k, n); an int8 array (m,) of indices "
+      "into STABS_RESULTS.");
+  py::tuple names(4);
+  for (std::size_t i = 0; i < 4; ++i) names[i] = py::str(stab_names[i]);
+  m.attr("STABS_RESULTS") = names;
+}
+
+}  // namespace nvis::python
