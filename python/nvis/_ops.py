@@ -10,7 +10,7 @@ import numpy as np
 from . import _nvis
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Segment:
     """A witness: the line through ``a`` and ``b`` stabs the relative
     interiors of both faces and is unblocked (visible witness) or blocked
@@ -24,6 +24,13 @@ class Segment:
     def from_answer(cls, pair):
         a, b = (np.array(p, dtype=np.float64) for p in pair)
         return cls(a, b, tuple(tuple(Fraction(x) for x in p) for p in pair))
+
+    # Arrays do not compare to one bool; the exact values say it all.
+    def __eq__(self, other):
+        return isinstance(other, Segment) and self.exact == other.exact
+
+    def __hash__(self):
+        return hash(self.exact)
 
 
 @dataclass(frozen=True)
@@ -64,12 +71,19 @@ class Visible:
     witness_occluded: Optional[Segment] = None
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class VisibleFromPoint:
     """``fraction`` of A's volume seen from the point (a double), and the
     seen part as convex pieces, each a float64 array (k, n) of vertices."""
     fraction: float
     regions: list
+
+    def __eq__(self, other):
+        return (isinstance(other, VisibleFromPoint) and self.fraction == other.fraction
+                and len(self.regions) == len(other.regions)
+                and all(np.array_equal(r, s) for r, s in zip(self.regions, other.regions)))
+
+    __hash__ = None
 
 
 def minimal_polytope(a, b, kernel="filtered"):

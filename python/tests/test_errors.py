@@ -86,7 +86,8 @@ def test_batch_rules():
     nan[2, 0, 0] = np.nan
     assert rule_of(nvis.side_many, lines=nan, flats=flats) == "number.range"
     assert rule_of(nvis.side_many, lines=np.zeros((3, 2, 6)), flats=np.ones((3, 5, 6))) == "point.dimension"
-    assert rule_of(nvis.stabs_many, lines=lines, faces=np.zeros((3, 3))) == "face.not_spanning" or True
+    assert rule_of(nvis.stabs_many, lines=lines, faces=np.zeros((3, 3))) == "face.too_few_points"
+    assert "case 0" in str(pytest.raises(nvis.Error, nvis.stabs_many, lines, np.zeros((3, 3, 3))).value)
 
 
 def test_threads_agree_with_one_thread():

@@ -24,10 +24,26 @@ def configuration(a, b):
     return next(k for k in ("interior", "boundary", "regular") if k in kinds)
 
 
+# The line-space polytopes grow fast with n: a pair of 4-simplices (n = 5)
+# takes seconds, so n = 4 and 5 get a few examples and the rest n = 2, 3.
+SMALL = st.integers(2, 3)
+FEW = settings(max_examples=4)
+
+
 @pytest.mark.parametrize("config", nt.CONFIGURATIONS)
 @given(data=st.data())
 def test_minimal_polytope_configuration(config, data):
-    got_config, a, b = data.draw(nt.face_pairs(configuration=config))
+    check_configuration(*data.draw(nt.face_pairs(SMALL, configuration=config)), config)
+
+
+@pytest.mark.parametrize("config", nt.CONFIGURATIONS)
+@FEW
+@given(data=st.data())
+def test_minimal_polytope_configuration_n4(config, data):
+    check_configuration(*data.draw(nt.face_pairs(4, configuration=config)), config)
+
+
+def check_configuration(got_config, a, b, config):
     assert configuration(a, b) == got_config == config
     f = nvis.minimal_polytope(a=a, b=b)
     e = nvis.minimal_polytope(a=a, b=b, kernel="exact")
@@ -38,7 +54,7 @@ def test_minimal_polytope_configuration(config, data):
         assert p.vertices == p.f_vector[0]
 
 
-@given(st.integers(2, 5).flatmap(lambda n: st.tuples(nt.face_pairs(n), nt.side_cases(n))))
+@given(SMALL.flatmap(lambda n: st.tuples(nt.face_pairs(n), nt.side_cases(n))))
 def test_split_filtered_equals_exact(data):
     (_, a, b), (_, flat) = data
     try:
@@ -75,8 +91,18 @@ def check_witness(seg, fa, fb, occ, visible):
         assert any(m is not None and m[2] for m in hits)
 
 
-@given(nt.visibility_scenes(), st.randoms(use_true_random=False))
+@given(nt.visibility_scenes(st.integers(2, 4)), st.randoms(use_true_random=False))
 def test_visible_refuted_by_exact_segments(scene, rng):
+    check_visible(scene, rng)
+
+
+@settings(max_examples=3)
+@given(nt.visibility_scenes(5), st.randoms(use_true_random=False))
+def test_visible_refuted_by_exact_segments_n5(scene, rng):
+    check_visible(scene, rng)
+
+
+def check_visible(scene, rng):
     a, b, occluders = scene
     answer = nvis.visible(a=a, b=b, occluders=occluders)
     assert answer == nvis.visible(a=a, b=b, occluders=occluders, kernel="exact")

@@ -24,6 +24,8 @@ Public strategies, with what each aims at:
   other face), "boundary" (one meets the other face on its relative
   boundary only: a shared vertex or edge on it), "interior" (one cuts the
   other face's relative interior, so minimal_polytope splits the pair).
+  Faces of n >= 4 are simplices here and in the scenes: the line-space
+  polytopes grow fast with the vertex count (seconds per pair).
 - ``side_cases(n)``: (line, flat) pairs, generic and degenerate (flat points
   on the line, coplanar, sign exactly 0, 2^-k off degenerate).
 - ``stabs_cases(n)``: (line, face) pairs aimed at every answer: through an
@@ -145,6 +147,13 @@ def transform_points(points, t):
     return [[signs[i] * p[perm[i]] * 2.0 ** exps[i] + shift[i] for i in range(len(p))] for p in points]
 
 
+def _max_extra(n):
+    """Points beyond a simplex in the faces of pairs and scenes: the line-space
+    polytopes grow fast with them (a pair of 6-point faces of the 4-space
+    took 40 s in minimal_polytope), so faces of n >= 4 are simplices."""
+    return 2 if n <= 3 else 0
+
+
 @st.composite
 def face_pairs(draw, n=None, configuration=None):
     """(configuration, a, b): faces in the given configuration of Sect. 4.3.5
@@ -154,7 +163,7 @@ def face_pairs(draw, n=None, configuration=None):
     transformed by the same exact transform."""
     d = draw(_dims(n))
     config = configuration or draw(st.sampled_from(CONFIGURATIONS))
-    a = draw(_base_face(d, draw(st.integers(0, 2))))
+    a = draw(_base_face(d, draw(st.integers(0, _max_extra(d)))))
     b = draw({"regular": _regular_b, "boundary": _boundary_b, "interior": _interior_b}[config](d))
     t = draw(transform(d))
     return config, transform_points(a, t), transform_points(b, t)
@@ -163,7 +172,7 @@ def face_pairs(draw, n=None, configuration=None):
 @st.composite
 def _regular_b(draw, n):
     # Over A's box [0,4]^(n-1), 2 + slopes . x >= 2 - 4 (n-1)/16 >= 1 > 0.
-    pts = draw(_base_face(n, draw(st.integers(0, 2))))
+    pts = draw(_base_face(n, draw(st.integers(0, _max_extra(n)))))
     slopes = draw(st.lists(_dyadic(-1, 1, 4).map(lambda s: s / 16), min_size=n - 1, max_size=n - 1))
     return _tilt(pts, slopes, draw(_dyadic(1, 4, 1)) + 1)
 
@@ -180,7 +189,8 @@ def _boundary_b(draw, n):
     touching = [[-1.0] + p[1:] for p in touching]
     pts = touching + rest
     if not _spans_hyperplane(pts, n):
-        pts = touching + draw(_flat_points(n, n, 0, 4).filter(lambda r: _spans_hyperplane(touching + r, n)))
+        more = _flat_points(n, n - len(touching), 0, 4)
+        pts = touching + draw(more.filter(lambda r: _spans_hyperplane(touching + r, n)))
     lifted = [p[:-1] + [sum(s * (x - o) for s, x, o in zip(slopes, p[:-1], touching[0][:-1]))] for p in pts]
     return lifted
 
@@ -189,7 +199,7 @@ def _boundary_b(draw, n):
 def _interior_b(draw, n):
     # H_B: x_n = x_1 + 1; B's x_1 in [-4, 0]: it crosses H_A at x_1 = -1,
     # outside A's box, and H_B is at height >= 1 over A.
-    pts = draw(_flat_points(n, n + draw(st.integers(0, 2)), -4, 0)
+    pts = draw(_flat_points(n, n + draw(st.integers(0, _max_extra(n))), -4, 0)
                .filter(lambda ps: _spans_hyperplane(ps, n))
                .filter(lambda ps: min(p[0] for p in ps) < -1 < max(p[0] for p in ps)))
     return [p[:-1] + [p[0] + 1] for p in pts]
@@ -303,8 +313,8 @@ def visibility_scenes(draw, n=None, max_occluders=4):
     plus an occluder lying in H_A (which occludes nothing). All exact; the
     same exact transform is applied to the whole scene."""
     d = draw(_dims(n))
-    a = draw(_base_face(d, draw(st.integers(0, 1))))
-    b = _tilt(draw(_base_face(d, draw(st.integers(0, 1)))), [0.0] * (d - 1), 4.0)
+    a = draw(_base_face(d, draw(st.integers(0, min(1, _max_extra(d))))))
+    b = _tilt(draw(_base_face(d, draw(st.integers(0, min(1, _max_extra(d)))))), [0.0] * (d - 1), 4.0)
     kind = draw(st.sampled_from(["empty", "blockers", "wall", "gap", "in_plane"]))
     occ = []
     if kind in ("blockers", "in_plane", "gap"):
