@@ -1,8 +1,9 @@
 """The heavy protocol ops: the fields go to the C++ op function in-process
 (nvis._nvis.run_op, without the GIL while it works), and its answer comes
 back as the small objects below."""
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from fractions import Fraction
+from functools import cached_property
 from typing import Optional
 
 import numpy as np
@@ -18,12 +19,16 @@ class Segment:
     values exactly as Fractions; ``a``, ``b`` are float64 arrays (n,)."""
     a: np.ndarray
     b: np.ndarray
-    exact: tuple = field(repr=False)
 
     @classmethod
     def from_answer(cls, pair):
-        a, b = (np.array(p, dtype=np.float64) for p in pair)
-        return cls(a, b, tuple(tuple(Fraction(x) for x in p) for p in pair))
+        return cls(*(np.array(p, dtype=np.float64) for p in pair))
+
+    # Computed when asked: a dozen Fractions cost more than the conversion
+    # of the whole answer (docs/python.md).
+    @cached_property
+    def exact(self):
+        return tuple(tuple(Fraction(float(x)) for x in p) for p in (self.a, self.b))
 
     # Arrays do not compare to one bool; the exact values say it all.
     def __eq__(self, other):

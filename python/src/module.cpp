@@ -14,14 +14,14 @@ namespace {
 // Created once at import, read-only afterwards, so every thread may raise it.
 PyObject* error_type = nullptr;
 
+}  // namespace
+
 void raise_error(const Error& e) {
   py::object err = py::reinterpret_steal<py::object>(PyObject_CallFunction(error_type, "s", e.what()));
   if (!err) return;
   err.attr("rule") = py::str(e.rule());
   PyErr_SetObject(error_type, err.ptr());
 }
-
-}  // namespace
 
 void register_error(py::module_& m) {
   error_type = PyErr_NewExceptionWithDoc("nvis.Error",

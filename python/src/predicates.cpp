@@ -180,14 +180,107 @@ py::array_t<std::int8_t> stabs_many_py(py::handle lines, py::handle faces, std::
   return out;
 }
 
+// side and stabs are METH_FASTCALL functions parsing their own arguments:
+// pybind11's keyword handling cost 1.6 us a call (docs/python.md), ten
+// times the work of side itself.
+struct Args {
+  PyObject* first = nullptr;
+  PyObject* second = nullptr;
+  std::string_view kernel = "filtered";
+};
+
+bool bad_args(const char* message, const char* name) {
+  PyErr_Format(PyExc_TypeError, message, name);
+  return false;
+}
+
+bool set_arg(Args& a, std::size_t i, PyObject* v, const char* name) {
+  if (i == 2) {
+    Py_ssize_t size = 0;
+    const char* s = PyUnicode_Check(v) ? PyUnicode_AsUTF8AndSize(v, &size) : nullptr;
+    if (!s) throw Error("query.kernel", "kernel must be \"double\", \"filtered\" or \"exact\"");
+    a.kernel = std::string_view(s, static_cast<std::size_t>(size));
+    return true;
+  }
+  PyObject*& slot = i == 0 ? a.first : a.second;
+  if (slot) return bad_args("%s() got multiple values for an argument", name);
+  slot = v;
+  return true;
+}
+
+using Names = const char* const[3];
+
+bool parse(const char* name, const Names& names, PyObject* const* args, Py_ssize_t nargsf, PyObject* kwnames,
+           Args& a) {
+  const Py_ssize_t nargs = PyVectorcall_NARGS(nargsf);
+  if (nargs > 3) return bad_args("%s() takes at most 3 arguments", name);
+  for (Py_ssize_t i = 0; i < nargs; ++i)
+    if (!set_arg(a, static_cast<std::size_t>(i), args[i], name)) return false;
+  const Py_ssize_t nkw = kwnames ? PyTuple_GET_SIZE(kwnames) : 0;
+  for (Py_ssize_t k = 0; k < nkw; ++k) {
+    PyObject* key = PyTuple_GET_ITEM(kwnames, k);
+    std::size_t i = 0;
+    while (i < 3 && PyUnicode_CompareWithASCIIString(key, names[i]) != 0) ++i;
+    if (i == 3) return bad_args("%s() got an unexpected keyword argument", name);
+    if (i == 2 && nargs > 2) return bad_args("%s() got multiple values for kernel", name);
+    if (!set_arg(a, i, args[nargs + k], name)) return false;
+  }
+  if (!a.first || !a.second) return bad_args("%s() is missing a required argument", name);
+  return true;
+}
+
+// Runs f with the call's arguments; C++ exceptions become Python ones.
+template <class F>
+PyObject* fast_call(const char* name, const Names& names, PyObject* const* args, Py_ssize_t nargsf,
+                    PyObject* kwnames, F&& f) {
+  try {
+    Args a;
+    if (!parse(name, names, args, nargsf, kwnames, a)) return nullptr;
+    return f(a);
+  } catch (const Error& e) {
+    raise_error(e);
+  } catch (py::error_already_set& e) {
+    e.restore();
+  } catch (const std::bad_alloc&) {
+    PyErr_NoMemory();
+  } catch (const std::exception& e) {
+    raise_error(Error("internal", std::string("internal error, please report it: ") + e.what()));
+  }
+  return nullptr;
+}
+
+constexpr Names side_names = {"line", "flat", "kernel"};
+constexpr Names stabs_names = {"line", "face", "kernel"};
+
+PyObject* side_fast(PyObject*, PyObject* const* args, Py_ssize_t nargsf, PyObject* kwnames) {
+  return fast_call("side", side_names, args, nargsf, kwnames,
+                   [](const Args& a) { return PyLong_FromLong(side_py(a.first, a.second, a.kernel)); });
+}
+
+PyObject* stabs_fast(PyObject*, PyObject* const* args, Py_ssize_t nargsf, PyObject* kwnames) {
+  return fast_call("stabs", stabs_names, args, nargsf, kwnames,
+                   [](const Args& a) { return PyUnicode_FromString(stabs_py(a.first, a.second, a.kernel)); });
+}
+
+template <auto f>
+PyCFunction fastcall() {
+  return reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(f));
+}
+
+PyMethodDef fast_methods[] = {
+    {"side", fastcall<&side_fast>(), METH_FASTCALL | METH_KEYWORDS,
+     "side(line, flat, kernel='filtered')\n--\n\nThe sign (-1, 0, 1) of det(P, Q, R1, ..., R(n-1)) in "
+     "homogeneous "
+     "form (protocol op `side`)."},
+    {"stabs", fastcall<&stabs_fast>(), METH_FASTCALL | METH_KEYWORDS,
+     "stabs(line, face, kernel='filtered')\n--\n\nWhere the line PQ meets the convex face: 'interior', "
+     "'boundary', 'miss' or 'in_plane' (protocol op `stabs`)."},
+    {nullptr, nullptr, 0, nullptr}};
+
 }  // namespace
 
 void bind_predicates(py::module_& m) {
-  m.def("side", &side_py, py::arg("line"), py::arg("flat"), py::arg("kernel") = "filtered",
-        "The sign (-1, 0, 1) of det(P, Q, R1, ..., R(n-1)) in homogeneous form (protocol op `side`).");
-  m.def(
-      "stabs", &stabs_py, py::arg("line"), py::arg("face"), py::arg("kernel") = "filtered",
-      "Where the line PQ meets the convex face: 'interior', 'boundary', 'miss' or 'in_plane' (op `stabs`).");
+  if (PyModule_AddFunctions(m.ptr(), fast_methods) != 0) throw py::error_already_set();
   m.def("side_many", &side_many_py, py::arg("lines"), py::arg("flats"), py::arg("kernel") = "filtered",
         "side for m cases at once: lines (m, 2, n), flats (m, n-1, n) or one flat (n-1, n); an int8 array "
         "(m,).");
@@ -198,6 +291,6 @@ void bind_predicates(py::module_& m) {
   py::tuple names(4);
   for (std::size_t i = 0; i < 4; ++i) names[i] = py::str(stab_names[i]);
   m.attr("STABS_RESULTS") = names;
-}
+}  // namespace
 
 }  // namespace nvis::python

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "nvis/geometry/point.hpp"
+#include "nvis/kernels/error.hpp"
 #include "query/answer.hpp"
 
 namespace nvis::python {
@@ -55,6 +56,9 @@ query::Kernel read_kernel(std::string_view name);
 
 // Turns nvis::Error (and nothing else) into nvis.Error with its rule.
 void register_error(pybind11::module_& m);
+
+// Sets nvis.Error for e as the current Python exception.
+void raise_error(const Error& e);
 
 void bind_predicates(pybind11::module_& m);
 void bind_ops(pybind11::module_& m);
