@@ -24,11 +24,13 @@ build: deps
 	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=Release -DNVIS_BUILD_BENCH=$(BENCH) -DNVIS_WERROR=$(WERROR) > $(RELEASE).configure.log 2>&1 || (cat $(RELEASE).configure.log; exit 1)
 	@cmake --build $(RELEASE) -j$(JOBS)
 
+# The Python module stays out: a sanitized module cannot load into the
+# unsanitized interpreter, and the sanitizer run (-L fast) has no Python test.
 # Line tables only (-g1): sanitizer reports keep file:line, and the second
 # build of the suite costs less than with full debug information.
 asan: deps
 	@mkdir -p build
-	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF -DNVIS_WERROR=$(WERROR) > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
+	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF -DNVIS_BUILD_PYTHON=OFF -DNVIS_WERROR=$(WERROR) > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
 	@cmake --build $(ASAN) -j$(JOBS)
 
 test-release: build
