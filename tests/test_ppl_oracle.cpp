@@ -574,7 +574,8 @@ TEST_CASE("PPL: minimal polytopes and split chains, n = 3", "[ppl]") {
   check_minimal_polytopes<3>({6, true, 3, 4, true});
 }
 
-TEST_CASE("PPL: minimal polytopes and split chains, n = 4", "[ppl]") {
+// [slow]: 18 s in Release, minutes at -O0 under the sanitizers.
+TEST_CASE("PPL: minimal polytopes and split chains, n = 4", "[ppl][slow]") {
   check_minimal_polytopes<4>({2, true, 2, 2, true});
 }
 

@@ -20,7 +20,9 @@
 // occluders spanned by points between them, and for n = 3 the hidden walls
 // of walls.hpp. Filtered's query from scratch at every n, its tree's
 // decision for n <= 3, Exact's query for n = 2. Case counts are in the
-// TEST_CASEs; n = 5 is [slow]. NVIS_SEED sets the seed (printed); a run that
+// TEST_CASEs. All are [slow]: Release only, since at -O0 under the
+// sanitizers each would take minutes (in Release, n = 2 takes 17 s and
+// n = 3 7 s on this machine). NVIS_SEED sets the seed (printed); a run that
 // decided no scene fails.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -307,19 +309,19 @@ void run_testing_scenes(std::size_t slabs, std::size_t simplices) {
 
 }  // namespace
 
-TEST_CASE("visibility against the exact sweep, n = 2: fuzz scenes", "[oracle]") {
+TEST_CASE("visibility against the exact sweep, n = 2: fuzz scenes", "[oracle][slow]") {
   run_fuzz_scenes<2>(1000);
 }
 
-TEST_CASE("visibility against the exact sweep, n = 2: slabs and simplices", "[oracle]") {
+TEST_CASE("visibility against the exact sweep, n = 2: slabs and simplices", "[oracle][slow]") {
   run_testing_scenes<2>(200, 200);
 }
 
-TEST_CASE("visibility against random exact segments, n = 3: fuzz scenes", "[oracle]") {
+TEST_CASE("visibility against random exact segments, n = 3: fuzz scenes", "[oracle][slow]") {
   run_fuzz_scenes<3>(300);
 }
 
-TEST_CASE("visibility against random exact segments, n = 3: slabs, simplices and walls", "[oracle]") {
+TEST_CASE("visibility against random exact segments, n = 3: slabs, simplices and walls", "[oracle][slow]") {
   run_testing_scenes<3>(60, 40);
   std::mt19937_64 rng(seed());
   Tally t;
@@ -331,7 +333,7 @@ TEST_CASE("visibility against random exact segments, n = 3: slabs, simplices and
   CHECK(t.partial == 2);  // the narrow plates
 }
 
-TEST_CASE("visibility against random exact segments, n = 4", "[oracle]") {
+TEST_CASE("visibility against random exact segments, n = 4", "[oracle][slow]") {
   run_fuzz_scenes<4>(20);
   run_testing_scenes<4>(15, 10);
 }
