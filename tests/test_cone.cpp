@@ -101,7 +101,7 @@ TEST_CASE("minimal polytope of two standard triangles: f-vector (9,30,47,36,12)"
   CHECK(r.f_vector == std::vector<std::size_t>{9, 30, 47, 36, 12});
 }
 
-TEST_CASE("minimal polytope of two standard tetrahedra: f-vector of the issue") {
+TEST_CASE("minimal polytope of two standard tetrahedra: its f-vector") {
   const auto c = Cone<10, Filtered>::hull(simplex_lines<Filtered, 4>());
   const auto r = validate(c, true);
   INFO((r.ok() ? "" : r.problems.front()));

@@ -144,7 +144,7 @@ void check_definition3(Kind kind, std::uint64_t count) {
 }
 
 // In n = 5 a pair of cut 4-simplices spans cones with thousands of facets
-// (the issue measured about 16,000 for two random 4-simplices), so the
+// (about 16,000 were measured for two random 4-simplices), so the
 // [slow] n = 5 run leaves out the kind with both faces cut.
 template <std::size_t n>
 void check_all_kinds(std::uint64_t count) {
@@ -191,14 +191,14 @@ TEST_CASE("Definition 3 in n = 5", "[minimal][slow]") {
   check_all_kinds<5>(iterations(1));
 }
 
-TEST_CASE("issue's f-vectors of two standard simplices, n = 3 and 4") {
+TEST_CASE("f-vectors of two standard simplices, n = 3 and 4") {
   CHECK(simplex_f_vector<Filtered, 3>() == std::vector<std::size_t>{9, 30, 47, 36, 12});
   CHECK(simplex_f_vector<Exact, 3>() == std::vector<std::size_t>{9, 30, 47, 36, 12});
   CHECK(simplex_f_vector<Filtered, 4>() ==
         std::vector<std::size_t>{16, 108, 406, 940, 1392, 1316, 760, 240, 32});
 }
 
-TEST_CASE("issue's f-vector of two standard 4-simplices", "[slow]") {
+TEST_CASE("f-vector of two standard 4-simplices", "[slow]") {
   CHECK(simplex_f_vector<Filtered, 5>() == std::vector<std::size_t>{25, 280, 1870, 8340, 26304, 60490, 102860,
                                                                     129480, 119280, 78309, 34920, 9720, 1440,
                                                                     80});
