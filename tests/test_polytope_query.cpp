@@ -2,9 +2,9 @@
 // answers `minimal_polytope` and `split` identically with the `exact` and
 // `filtered` kernels (vertex counts and f-vectors of every piece and part, or
 // the same error). Driven through the query library's answer_line, the
-// function the command streams every line through. n = 2..4: the f-vector
-// the answers carry costs seconds per polytope at n = 5 (600,000 faces for
-// two standard 4-simplices), which tests/test_minimal_polytope.cpp covers.
+// function the command streams every line through, n = 2..5; at n = 5 (a
+// [slow] case) the standard 4-simplices only: a random pair's polytope has
+// 5.5 million faces, and its split parts nearly as many.
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -51,7 +51,7 @@ std::vector<std::pair<std::vector<Coords>, std::vector<Coords>>> face_pairs(std:
                                                                             std::size_t n, bool grid) {
   std::vector<std::pair<std::vector<Coords>, std::vector<Coords>>> out;
   auto a = simplex(rng, n, 0, grid), b = simplex(rng, n, 1, grid);
-  if (n == 4) a = standard_simplex(n, 0), b = standard_simplex(n, 1);
+  if (n == 5) a = standard_simplex(n, 0), b = standard_simplex(n, 1);
   out.emplace_back(a, b);
   auto shared = b;
   shared[0] = a[0];
@@ -85,34 +85,39 @@ std::string ask(const json& q, Kernel k) {
   return nvis::query::answer_line(q.dump(), k);
 }
 
+// The queries of every pair and flat, answered by both kernels.
+void check_alike(std::size_t n, bool grid) {
+  std::mt19937_64 rng(300 + n + (grid ? 10 : 0));
+  std::size_t answered = 0, parts = 0;
+  auto pairs = face_pairs(rng, n, grid);
+  if (n == 5) pairs.resize(2);
+  for (const auto& [a, b] : pairs) {
+    const json mp = {{"op", "minimal_polytope"}, {"a", a}, {"b", b}};
+    const std::string e = ask(mp, Kernel::Exact);
+    INFO(mp.dump());
+    CHECK(ask(mp, Kernel::Filtered) == e);
+    answered += e.find("\"error\"") == std::string::npos;
+    for (const auto& flat : flats(rng, n, a, b)) {
+      const json sq = {{"op", "split"}, {"a", a}, {"b", b}, {"flat", flat}};
+      const std::string se = ask(sq, Kernel::Exact);
+      INFO(sq.dump());
+      CHECK(ask(sq, Kernel::Filtered) == se);
+      parts += se.find("\"positive\":{") != std::string::npos;
+    }
+  }
+  CHECK(answered >= 2);  // the pairs are polytopes, not errors
+  CHECK(parts >= 1);     // and some splits really cut
+}
+
 }  // namespace
 
 TEST_CASE("nvis query: minimal_polytope and split answer alike with exact and filtered, n = 2..4") {
   for (std::size_t n = 2; n <= 4; ++n)
-    for (const bool grid : {false, true}) {
-      // The f-vector of an answer costs seconds at n = 4 for random or grid
-      // tetrahedra (lattices of ~300-400 facets): there the standard ones
-      // (32 facets), in a regular and a shared-vertex pair.
-      if (n == 4 && !grid) continue;
-      std::mt19937_64 rng(300 + n + (grid ? 10 : 0));
-      std::size_t answered = 0, parts = 0;
-      auto pairs = face_pairs(rng, n, grid);
-      if (n == 4) pairs.resize(2);
-      for (const auto& [a, b] : pairs) {
-        const json mp = {{"op", "minimal_polytope"}, {"a", a}, {"b", b}};
-        const std::string e = ask(mp, Kernel::Exact);
-        INFO(mp.dump());
-        CHECK(ask(mp, Kernel::Filtered) == e);
-        answered += e.find("\"error\"") == std::string::npos;
-        for (const auto& flat : flats(rng, n, a, b)) {
-          const json sq = {{"op", "split"}, {"a", a}, {"b", b}, {"flat", flat}};
-          const std::string se = ask(sq, Kernel::Exact);
-          INFO(sq.dump());
-          CHECK(ask(sq, Kernel::Filtered) == se);
-          parts += se.find("\"positive\":{") != std::string::npos;
-        }
-      }
-      CHECK(answered >= 2);  // the pairs are polytopes, not errors
-      CHECK(parts >= 1);     // and some splits really cut
-    }
+    for (const bool grid : {false, true}) check_alike(n, grid);
+}
+
+// The standard 4-simplices (80 facets, 573,398 faces) in a regular and a
+// shared-vertex pair: 5 s of f-vectors, mostly the split parts'.
+TEST_CASE("nvis query: minimal_polytope and split answer alike with exact and filtered, n = 5", "[slow]") {
+  check_alike(5, true);
 }

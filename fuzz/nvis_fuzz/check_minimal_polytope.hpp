@@ -4,11 +4,11 @@
 // configuration and the same cones (canonical.hpp), or the same error rule;
 // every cone must pass the validator (with the face lattice, Euler-Poincare
 // and the diamond property, when small enough to derive), with equal
-// f-vectors; and, as Definition 3 demands, every line a ^ b from a point of
-// A to a point of B (vertices, and exact relative-interior points) lies in
-// one of Exact's cones. Double is counted when it differs, throws or yields
-// an invalid cone (when asked for: Double can loop here, see
-// docs/fuzzing.md).
+// f-vectors, the face count's (lattice.hpp) among them; and, as Definition
+// 3 demands, every line a ^ b from a point of A to a point of B (vertices,
+// and exact relative-interior points) lies in one of Exact's cones. Double
+// is counted when it differs, throws or yields an invalid cone (when asked
+// for: Double can loop here, see docs/fuzzing.md).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -86,6 +86,8 @@ void validate_cones(Report& rep, const std::string& check, const MinimalPolytope
     if (!re.ok()) rep.fail(check, "exact cone " + std::to_string(i) + " invalid (" + re.problems[0] + ") on " + desc);
     if (!rf.ok()) rep.fail(check, "filtered cone " + std::to_string(i) + " invalid (" + rf.problems[0] + ") on " + desc);
     if (re.f_vector != rf.f_vector) rep.fail(check, "f-vectors differ on " + desc);
+    if (lattice && f_vector(ec[i]) != re.f_vector)
+      rep.fail(check, "the face count differs from the lattice on " + desc);
     if (lattice) rep.ran(named<n>("f_vector"));
   }
 }

@@ -132,6 +132,8 @@ void check_split_chain(Source& src, Report& rep, const Pool<n>& pool, LineCone<E
     if (!re.ok() || !rf.ok())
       return rep.fail(check, "invalid part (" + (re.ok() ? rf.problems[0] : re.problems[0]) + ") after " + history);
     if (re.f_vector != rf.f_vector) return rep.fail(check, "f-vectors differ after " + history);
+    if (lattice && f_vector(*en) != re.f_vector)
+      return rep.fail(check, "the face count differs from the lattice after " + history);
     if (d) d = double_step<n>(rep, s, *d, *en);
     if (d && d->num_vertices() > 4 * kMaxChainVertices<n>) d.reset();
     if (en->num_vertices() > kMaxChainVertices<n>) return;
