@@ -14,11 +14,11 @@
 #include <unordered_set>
 #include <vector>
 
-#include "face_pair_cases.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/lattice.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
-#include "nvis/polytope/validate.hpp"
+#include "nvis/testing/face_pair_cases.hpp"
+#include "nvis/testing/validate.hpp"
 
 using namespace nvis;
 
