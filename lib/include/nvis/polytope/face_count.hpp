@@ -35,6 +35,7 @@
 #include <utility>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/polytope/fixed_bits.hpp"
 
 namespace nvis::detail {
@@ -221,8 +222,19 @@ class FaceCounter {
       // A level-k face has dimension levels - 1 - k; its facets have at
       // least that many vertices, and it is a simplex with one more.
       const std::size_t need = levels_ - 1 - k;
-      for (const auto& g : level_.simplices) simplex_facets(g);
-      for (const auto& g : level_.general) general_facets(g, need);
+      // Charged to the thread's budget (budget.hpp): simplices by the
+      // thousand, as each costs a few dozen ns; any other face by its
+      // parent's list, which its candidates scan.
+      const auto& simplices = level_.simplices;
+      for (std::size_t block = 0; block < simplices.size(); block += 1024) {
+        const std::size_t end = std::min(block + 1024, simplices.size());
+        charge_budget(end - block);
+        for (std::size_t i = block; i < end; ++i) simplex_facets(simplices[i]);
+      }
+      for (const auto& g : level_.general) {
+        charge_budget(1 + parents_.begin[g.parent + 1] - parents_.begin[g.parent]);
+        general_facets(g, need);
+      }
       table_.flush();
       f.push_back(next_.size());
       std::swap(parents_, lists_);

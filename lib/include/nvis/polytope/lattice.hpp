@@ -18,6 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "nvis/kernels/budget.hpp"
 #include "nvis/polytope/cone.hpp"
 #include "nvis/polytope/face_count.hpp"
 #include "nvis/polytope/fixed_bits.hpp"
@@ -129,12 +130,14 @@ FaceLattice face_lattice(const Cone<D, K>& c) {
     std::vector<IndexSet> next;
     std::unordered_map<IndexSet, std::size_t, IndexSetHash> index;
     std::vector<std::vector<std::size_t>> below(top.size());
-    for (std::size_t g = 0; g < top.size(); ++g)
+    for (std::size_t g = 0; g < top.size(); ++g) {
+      charge_budget(facets.size());  // budget.hpp: covered_faces scans every facet
       for (auto& s : detail::covered_faces(top[g], facets, c.incidence())) {
         auto [it, fresh] = index.emplace(s, next.size());
         if (fresh) next.push_back(std::move(s));
         below[g].push_back(it->second);
       }
+    }
     l.below.push_back(std::move(below));
     l.levels.push_back(std::move(next));
   }
