@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "cases_ran.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/cone.hpp"
@@ -31,6 +32,7 @@ Configuration expected(Kind k) {
 template <std::size_t n>
 void check_classification() {
   std::mt19937_64 rng(11 + n);
+  nvis_test::require_ran(iterations(20), "classification");
   for (Kind kind : all_kinds)
     for (std::uint64_t t = 0; t < iterations(20); ++t) {
       const auto [A, B] = make_faces<Exact, n>(rng, kind, t % 3);
@@ -66,6 +68,7 @@ Exact::Vec<n + 1> hvec(const Point<n>& p) {
 template <std::size_t n>
 void check_cut() {
   std::mt19937_64 rng(23 + n);
+  nvis_test::require_ran(iterations(20), "face cut");
   for (std::uint64_t t = 0; t < iterations(20); ++t) {
     const auto [A, B] = make_faces<Exact, n>(rng, Kind::InteriorBoth, t % 3);
     const auto h = hyperplane_covector<Exact, n>(B);

@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "cases_ran.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/testing/inputs.hpp"
 #include "nvis/visibility/witness/grassmann.hpp"
@@ -89,6 +90,7 @@ TEST_CASE("the Pluecker form's sign on a segment: the discriminant test agrees w
       }
     }
   }
+  nvis_test::require_ran(cases, "Pluecker form on segments");
 }
 
 TEST_CASE("meets_grassmannian proves cells real and never a cell on one side of the quadric") {

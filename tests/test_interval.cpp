@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "cases_ran.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/testing/inputs.hpp"
 
@@ -50,6 +51,7 @@ TEST_CASE("scaled and times_positive give CGAL's products exactly") {
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<int> k(-1074, 1000);
   RoundingGuard guard;
+  std::size_t products = 0;
   for (std::uint64_t i = 0; i < cases; ++i) {
     const Interval x = any_interval(rng);
     const double s = std::ldexp(1.0, k(rng));
@@ -60,7 +62,9 @@ TEST_CASE("scaled and times_positive give CGAL's products exactly") {
     const Interval p(lo, hi);
     INFO("p = [" << p.inf() << ", " << p.sup() << "], x = [" << x.inf() << ", " << x.sup() << "]");
     REQUIRE(same(times_positive(p, x), p * x));
+    ++products;
   }
+  nvis_test::require_ran(products, "times_positive");
 }
 
 TEST_CASE("combine_all gives each cut vertex what combine gives, told its row of the table") {

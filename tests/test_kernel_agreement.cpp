@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "cases_ran.hpp"
 #include "nvis/geometry/stabs.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/testing/inputs.hpp"
@@ -45,7 +46,7 @@ Sign side_of(const std::array<HPoint<n>, n + 1>& rows, auto kernel_tag) {
 template <std::size_t n>
 void check_side(InputClass c) {
   gen::Rng rng = rng_for(n, c, 0);
-  std::size_t double_wrong = 0;
+  std::size_t double_wrong = 0, ran = 0;
   for (std::size_t i = 0; i < cases(); ++i) {
     const auto rows = gen::rows<n>(rng, c);
     const Sign exact = side_of<n>(rows, As<Exact>{});
@@ -55,9 +56,11 @@ void check_side(InputClass c) {
     // Exactly degenerate inputs must be found degenerate.
     if (c == InputClass::Degenerate) REQUIRE(exact == Sign::Zero);
     double_wrong += side_of<n>(rows, As<Double>{}) != exact;
+    ++ran;
   }
   std::printf("side  n=%zu %-10s double wrong on %zu of %zu\n", n, std::string(to_string(c)).c_str(),
               double_wrong, cases());
+  nvis_test::require_ran(ran, "side");
 }
 
 template <class K, std::size_t n>
@@ -68,7 +71,7 @@ Stab stab_with(const gen::StabCase<n>& s) {
 template <std::size_t n>
 void check_stabs(InputClass c) {
   gen::Rng rng = rng_for(n, c, 1);
-  std::size_t double_wrong = 0;
+  std::size_t double_wrong = 0, ran = 0;
   for (std::size_t i = 0; i < cases(); ++i) {
     const auto s = gen::stab_case<n>(rng, c);
     const Stab exact = stab_with<Exact, n>(s);
@@ -81,9 +84,11 @@ void check_stabs(InputClass c) {
     } catch (const Error&) {
       ++double_wrong;  // Double rejected a valid face
     }
+    ++ran;
   }
   std::printf("stabs n=%zu %-10s double wrong on %zu of %zu\n", n, std::string(to_string(c)).c_str(),
               double_wrong, cases());
+  nvis_test::require_ran(ran, "stabs");
 }
 
 // orientation() takes a determinant with one basis-vector row e_k among
@@ -118,6 +123,7 @@ void check_basis_row(InputClass c) {
   }
   std::printf("test_kernel_agreement: basis row, n=%zu %s: %zu exact zeros, Double wrong on %zu of %zu\n", n,
               std::string(to_string(c)).c_str(), zeros, double_wrong, cases());
+  nvis_test::require_ran(cases(), "basis row");
   REQUIRE(zeros >= cases() / 2);
 }
 
@@ -197,4 +203,5 @@ TEST_CASE("the modular stage tells exact zeros from one-ulp differences") {
     REQUIRE(Filtered::sign(f) == Exact::sign(f));
     REQUIRE((Exact::sign(f) == Sign::Zero) == equal);
   }
+  nvis_test::require_ran(cases(), "modular stage");
 }

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "cases_ran.hpp"
 #include "nvis/geometry/stabs.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
@@ -115,6 +116,7 @@ void check_same(const MinimalPolytope<Exact, n>& e, const MinimalPolytope<Filter
 
 template <std::size_t n>
 void check_definition3(Kind kind, std::uint64_t count) {
+  nvis_test::require_ran(count, "Definition 3");
   std::mt19937_64 rng(101 * n + static_cast<unsigned>(kind));
   for (std::uint64_t t = 0; t < count; ++t) {
     const auto [A, B] = make_faces<Exact, n>(rng, kind, n <= 3 ? t % 3 : n == 4 ? t % 2 : 0);
@@ -267,6 +269,7 @@ namespace {
 
 template <std::size_t n>
 void check_nonminimal(std::uint64_t count) {
+  nvis_test::require_ran(count, "non-minimal polytope");
   std::mt19937_64 rng(31 + n);
   for (std::uint64_t t = 0; t < count; ++t) {
     const auto [A, B] = make_faces<Exact, n>(rng, t % 2 ? Kind::Regular : Kind::BoundaryB, t % 2);

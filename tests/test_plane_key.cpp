@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cases_ran.hpp"
 #include "nvis/geometry/flat.hpp"
 #include "nvis/geometry/line_space.hpp"
 #include "nvis/kernels/kernels.hpp"
@@ -140,6 +141,7 @@ void check_class(FlatClass c) {
   }
   std::printf("test_plane_key: n=%zu %s: %zu flats, %zu keyed by intervals, %zu pairs coincident\n", n,
               to_string(c), checked, by_intervals, coincident);
+  nvis_test::require_ran(checked, "plane key");
   // Each class must exercise what it is for.
   if (c == FlatClass::Grid) REQUIRE(coincident == checked);
   if (c == FlatClass::Near) REQUIRE(coincident == 0);

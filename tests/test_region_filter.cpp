@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "cases_ran.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/testing/visibility_scenes.hpp"
@@ -109,6 +110,7 @@ TEMPLATE_TEST_CASE("the interval filter gives the descent's pieces on random sce
     INFO("scene " << k);
     check_scene<TestType>(occ, seed + k, 40);
   }
+  nvis_test::require_ran(scenes, "random scenes");
 }
 
 TEST_CASE("the interval filter on a mesh whose triangles share edges") {

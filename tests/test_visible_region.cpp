@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "cases_ran.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/testing/visibility_scenes.hpp"
@@ -54,6 +55,7 @@ void fractions_match_sampling(const Pts<n>& a, const Pts<n>& b, const std::vecto
       ++counted;
       seen += v == 0;
     }
+    nvis_test::require_ran(counted, "Monte-Carlo samples");
     const double est = static_cast<double>(seen) / static_cast<double>(counted);
     const double sigma =
         std::sqrt(std::max(r.fraction * (1 - r.fraction), 1e-4) / static_cast<double>(counted));
