@@ -4,6 +4,7 @@
 
 #include "nvis/algebra/products.hpp"
 #include "nvis/geometry/line_space.hpp"
+#include "nvis/testing/rational.hpp"
 
 using namespace nvis;
 
@@ -81,20 +82,37 @@ Vector<N, long long> random_vector(std::mt19937& rng) {
   return v;
 }
 
+// The rank of the antisymmetric matrix (m_ij) of a bivector, in exact
+// rationals (testing/rational.hpp): a blade a ^ b has the matrix
+// a b^T - b a^T, of rank 2 (0 when a ^ b = 0), and a bivector of rank 2 is a
+// blade. is_decomposable tests M ^ M = 0 (Theorem 1), so this is an
+// independent reference for it.
+template <std::size_t N>
+std::size_t bivector_rank(const Bivector<N, long long>& m) {
+  nvis::oracle::RatMatrix a(N, nvis::oracle::RatVec(N, 0));
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = i + 1; j < N; ++j) {
+      const long long x = m.c[blade_index<N, 2>((1u << i) | (1u << j))];
+      a[i][j] = static_cast<long>(x);
+      a[j][i] = static_cast<long>(-x);
+    }
+  return nvis::oracle::rank(a, N);
+}
+
 template <std::size_t N>
 void check_theorem1(std::mt19937& rng) {
+  std::size_t not_blades = 0;
   for (int t = 0; t < 100; ++t) {
     const auto l = wedge(random_vector<N>(rng), random_vector<N>(rng));
+    REQUIRE(bivector_rank<N>(l) <= 2);
     REQUIRE(is_decomposable(l));  // a ^ b is a blade
-    // The sum of two blades spanning independent planes is not, once N >= 4.
+    // The sum of two blades spanning independent planes is not, once N >= 4;
+    // a random sum of two blades almost never is one.
     if constexpr (N >= 4) {
       const auto m = l + wedge(random_vector<N>(rng), random_vector<N>(rng));
-      // The Plucker-type relations: m is a blade iff m ^ m vanishes, and a
-      // random sum of two blades is almost never one.
-      bool all_zero = true;
-      for (const auto& x : wedge(m, m).c) all_zero = all_zero && x == 0;
-      REQUIRE(is_decomposable(m) == all_zero);
-      const auto two_lines = wedge(random_vector<N>(rng), random_vector<N>(rng));
+      const bool blade = bivector_rank<N>(m) <= 2;
+      REQUIRE(is_decomposable(m) == blade);
+      not_blades += blade ? 0 : 1;
       const Bivector<N, long long> e01 = [] {
         Bivector<N, long long> b;
         b.c[0] = 1;  // e0^e1
@@ -105,10 +123,12 @@ void check_theorem1(std::mt19937& rng) {
         b.c[blade_index<N, 2>(0b1100)] = 1;  // e2^e3
         return b;
       }();
+      REQUIRE(bivector_rank<N>(e01 + e23) == 4);
       REQUIRE_FALSE(is_decomposable(e01 + e23));
-      REQUIRE(is_decomposable(two_lines));
     }
   }
+  // Both answers of is_decomposable were compared.
+  if constexpr (N >= 4) REQUIRE(not_blades > 0);
 }
 
 }  // namespace
