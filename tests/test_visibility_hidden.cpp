@@ -19,6 +19,7 @@
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/testing/visibility_scenes.hpp"
 #include "nvis/testing/walls.hpp"
+#include "nvis/visibility/tree/lazy.hpp"
 #include "nvis/visibility/visibility.hpp"
 
 namespace {
@@ -88,14 +89,33 @@ TEST_CASE("the lazy query stops the build once its leaves settle a partial scene
   CHECK(vis_test::judge<Exact, 3>(early.occluded_line->a, early.occluded_line->b, full.occluders) == 1);
 }
 
-// The depth-first walk builds the trees the breadth-first build of 2942bef
-// built (its inner node counts on these scenes, measured then): the plane
-// classes are settled in the blockers' order, not in the walk's.
-TEST_CASE("the depth-first build makes the breadth-first build's trees") {
+// The tree does not depend on the order its leaves are grown in: the plane
+// classes are settled in the blockers' order, not in the walk's. A lazy tree
+// grown first where the lines through a few points of B reach (in the
+// order of those queries), then finished, is the depth-first build's tree,
+// count for count. (This replaces the inner node counts of the
+// breadth-first build of 2942bef, 48, 186 and 240, which were pinned here:
+// they said that the walk changed nothing only as long as nothing else
+// changed the trees.)
+TEST_CASE("the tree does not depend on the order its leaves are grown in") {
   const auto a = gen::unit_square(0), b = gen::unit_square(1);
-  const std::pair<int, std::size_t> expected[] = {{2, 48}, {3, 186}, {4, 240}};
-  for (const auto& [g, inner] : expected) {
+  gen::Rng rng(7);
+  for (int g : {2, 3, 4}) {
     INFO("g = " << g);
-    CHECK(build_visibility<Filtered, 3>(a, b, gen::windowed_wall(g, 1.5 / g / 6)).stats.inner_nodes == inner);
+    const auto occ = gen::windowed_wall(g, 1.5 / g / 6);
+    const auto whole = build_visibility<Filtered, 3>(a, b, occ);
+    LazyVisibility<Filtered, 3> lazy(a, b, occ);
+    for (int k = 0; k < 3; ++k)
+      lazy.expand_near(Point<3>{gen::uniform(rng, 0, 1), gen::uniform(rng, 0, 1), 1});
+    const std::size_t grown = lazy.stats().inner_nodes;
+    CHECK(grown > 0);
+    CHECK(grown < whole.stats.inner_nodes);  // the queries' walk, not the build's
+    lazy.finish();
+    const BuildStats s = lazy.stats();
+    CHECK(s.inner_nodes == whole.stats.inner_nodes);
+    CHECK(s.visible_leaves == whole.stats.visible_leaves);
+    CHECK(s.occluded_leaves == whole.stats.occluded_leaves);
+    CHECK(s.empty_leaves == whole.stats.empty_leaves);
+    CHECK(lazy.structure().planes.size() == whole.planes.size());
   }
 }
