@@ -2,10 +2,12 @@
 // (fuzz/nvis_fuzz/check_visibility.hpp), reduced by hand.
 #include <catch2/catch.hpp>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/segment_oracle.hpp"
 #include "nvis/testing/visibility_scenes.hpp"
 #include "nvis/visibility/visibility.hpp"
 
@@ -39,14 +41,28 @@ void coplanar_occluders_block_nothing() {
   }
 }
 
+// The exact answer of an n = 2 scene by the angular sweep of
+// segment_oracle.hpp, which uses no line space.
+std::string swept(const vis_test::Pts<2>& a, const vis_test::Pts<2>& b,
+                  const std::vector<vis_test::Pts<2>>& occ) {
+  const auto rs = nvis::oracle::make_rat_scene(a, b, occ);
+  REQUIRE(rs);
+  return nvis::oracle::sweep_visibility(*rs).visibility;
+}
+
 // Filtered builds Exact's tree: the same nodes, plane numbers and sources,
 // the same hyperplanes (both exact values are primitive, so equal up to a
-// positive factor means equal), the same counts.
+// positive factor means equal), the same counts; and both trees give the
+// exact sweep's answer.
 template <std::size_t n>
 void same_tree(const vis_test::Pts<n>& a, const vis_test::Pts<n>& b, const std::vector<vis_test::Pts<n>>& occ,
                BuildOptions o) {
+  static_assert(n == 2, "the exact sweep is an n = 2 oracle");
   const auto e = build_visibility<Exact, n>(a, b, occ, o);
   const auto f = build_visibility<Filtered, n>(a, b, occ, o);
+  const std::string want = swept(a, b, occ);
+  CHECK(std::string(to_string(visibility(e).visibility)) == want);
+  CHECK(std::string(to_string(visibility(f).visibility)) == want);
   REQUIRE(e.nodes.size() == f.nodes.size());
   CHECK(e.roots == f.roots);
   for (std::size_t i = 0; i < e.nodes.size(); ++i) {

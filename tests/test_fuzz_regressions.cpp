@@ -9,6 +9,7 @@
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/polytope/minimal_polytope.hpp"
+#include "nvis/testing/error_rule.hpp"
 
 namespace {
 
@@ -76,15 +77,16 @@ TEST_CASE("fuzz regression: shared-vertex tetrahedra, Filtered's minimal polytop
 // intersected those with the fan half-spaces by a double description, whose
 // rays Double's inconsistent signs grew to tens of thousands. The parts are
 // now hulls of the projected generators and the fan rays. Double may answer
-// wrongly but must terminate quickly.
+// wrongly but must terminate quickly; here it answers: the points are small
+// dyadic numbers, so the configuration's signs and the lines a_i ^ b_j are
+// exact in doubles, and it finds Exact's configuration and the same two
+// pointed parts (their facets rounded: more of them than Exact's).
 TEST_CASE("fuzz regression: Double's minimal_polytope terminates on shared-vertex tetrahedra") {
   const auto a = nvis::make_face<Exact, 4>(kSharedVertexA), b = nvis::make_face<Exact, 4>(kSharedVertexB);
-  try {
-    const auto d = nvis::minimal_polytope<nvis::Double, 4>(a, b);
-    CHECK(d.polytopes().size() <= 64);
-  } catch (const nvis::Error& e) {
-    CHECK(!e.rule().empty());
-  }
+  const auto d = nvis::minimal_polytope<nvis::Double, 4>(a, b);
+  CHECK(d.configuration == nvis::Configuration::Boundary);
+  REQUIRE(d.pairs.size() == 1);
+  CHECK(d.pairs[0].size() == 2);
 }
 
 // The ASan/UBSan (Debug) run of nvis-fuzz tripped CGAL's assertion that an
@@ -130,10 +132,7 @@ TEST_CASE("fuzz regression: Double's n = 5 minimal_polytope stops at the floatin
     CHECK(e.polytopes()[i].num_facets() < 1000);
     CHECK(f.polytopes()[i].num_facets() == e.polytopes()[i].num_facets());
   }
-  try {
-    const auto d = nvis::minimal_polytope<nvis::Double, 5>(fa, fb);
-    CHECK(!d.polytopes().empty());
-  } catch (const nvis::Error& err) {
-    CHECK(err.rule() == "cone.floating_limit");
-  }
+  // The cap of 2^28 adjacency tests stops it, with the rule that names it.
+  CHECK(nvis_test::rule_of([&] { nvis::minimal_polytope<nvis::Double, 5>(fa, fb); }) ==
+        "cone.floating_limit");
 }

@@ -6,7 +6,8 @@
 // and for a sliver the signs of the Pluecker form (grassmann.hpp), decide
 // them: with every build option, Filtered printing Exact's answer and
 // witnesses, and each witness passing the exact judge of
-// judge_witness.hpp, which knows nothing of the line space.
+// judge_witness.hpp, which knows nothing of the line space. The n = 2
+// answers are those of the exact angular sweep of segment_oracle.hpp.
 #include <catch2/catch.hpp>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/testing/judged_scene.hpp"
+#include "nvis/testing/segment_oracle.hpp"
 #include "nvis/visibility/visibility.hpp"
 
 using namespace nvis;
@@ -21,6 +23,7 @@ using vis_test::judge_line;
 using vis_test::Pts;
 using vis_test::same;
 using vis_test::Scene;
+namespace oracle = nvis::oracle;
 
 namespace {
 
@@ -46,6 +49,16 @@ Visibility decided_everywhere(const Scene<n>& sc) {
   return *first;
 }
 
+// The exact answer of an n = 2 scene by the angular sweep of
+// segment_oracle.hpp, which uses no line space.
+std::string swept(const Scene<2>& sc) {
+  const auto rs = oracle::make_rat_scene(sc.a, sc.b, sc.occ);
+  REQUIRE(rs);
+  const auto r = oracle::sweep_visibility(*rs);
+  CHECK(r.grazing == 0);
+  return r.visibility;
+}
+
 }  // namespace
 
 TEST_CASE("witnesses on a frame near 2^66: H_A no longer rounds to the plane at infinity") {
@@ -55,7 +68,9 @@ TEST_CASE("witnesses on a frame near 2^66: H_A no longer rounds to the plane at 
       {p, {0x1.6cp+66, 0x1.dp+65}},
       {p, q, q, q},
       {{p, r}, {{0x1p+62, 0x1.8p+61}, q, q, {0x1p+62, 0x1.8p+61}}, {r, {0x1.b8p+65, -0x1.36p+66}}}};
-  decided_everywhere<2>(sc);
+  // The sweep finds no clear line between the faces.
+  REQUIRE(swept(sc) == "none");
+  CHECK(decided_everywhere<2>(sc) == Visibility::None);
 }
 
 TEST_CASE("witnesses on a frame scaled 2^-60 and 2^60 per axis") {
@@ -68,7 +83,9 @@ TEST_CASE("witnesses on a frame scaled 2^-60 and 2^60 per axis") {
                      {{-0x1.2b4c7b7b7bf8p-15, -0x1.666341399e3p+104}, q, q},
                      {q, p},
                      {q, p}}};
-  decided_everywhere<2>(sc);
+  // The sweep finds no clear line between the faces.
+  REQUIRE(swept(sc) == "none");
+  CHECK(decided_everywhere<2>(sc) == Visibility::None);
 }
 
 TEST_CASE("witnesses of a 3-D scene without occluders on a frame of scales 2^20, 2^33, 2^54") {
