@@ -1,13 +1,12 @@
 // `nvis shadows` end to end on a small copy of the Cornell box: the sampled
 // method writes its images and results, the reference is reused from its
 // cache, and --method both adds the exact image.
-#include <catch2/catch.hpp>
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
-
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "nvis/kernels/error.hpp"
 #include "shadows/image.hpp"
@@ -21,7 +20,8 @@ namespace {
 fs::path small_cornell(const fs::path& dir) {
   nlohmann::json scene;
   std::ifstream(std::string(NVIS_SCENES_DIR) + "/cornell.json") >> scene;
-  for (auto& m : scene["meshes"]) m["file"] = std::string(NVIS_SCENES_DIR) + "/" + m["file"].get<std::string>();
+  for (auto& m : scene["meshes"])
+    m["file"] = std::string(NVIS_SCENES_DIR) + "/" + m["file"].get<std::string>();
   scene["image"] = {{"width", 40}, {"height", 30}};
   fs::create_directories(dir);
   std::ofstream(dir / "scene.json") << scene.dump();
@@ -40,7 +40,8 @@ TEST_CASE("nvis shadows --method sampled writes images, differences and results"
   o.reference_spp = 256;
   o.threads = 2;
   REQUIRE(nvis::shadows::run_shadows(o) == 0);
-  for (const char* f : {"sampled_4spp.png", "sampled_64spp.png", "diff_sampled_4spp.png", "reference_256spp.png"})
+  for (const char* f :
+       {"sampled_4spp.png", "sampled_64spp.png", "diff_sampled_4spp.png", "reference_256spp.png"})
     CHECK(fs::exists(fs::path(o.out) / f));
   nlohmann::json results;
   std::ifstream(fs::path(o.out) / "results.json") >> results;
@@ -70,11 +71,19 @@ TEST_CASE("nvis shadows --method both adds the exact image and its difference") 
   o.reference_spp = 256;
   o.threads = 2;
   REQUIRE(nvis::shadows::run_shadows(o) == 0);
-  for (const char* f : {"exact.png", "diff_exact.png", "sampled_16spp.png"}) CHECK(fs::exists(fs::path(o.out) / f));
+  for (const char* f : {"exact.png", "diff_exact.png", "sampled_16spp.png"})
+    CHECK(fs::exists(fs::path(o.out) / f));
   nlohmann::json results;
   std::ifstream(fs::path(o.out) / "results.json") >> results;
   REQUIRE(results["images"].size() == 2);
   CHECK(results["images"][0]["name"] == "exact");
-  CHECK(double(results["images"][0]["rmse"]) >= 0);
+  CHECK(results["images"][1]["name"] == "sampled_16spp");
+  // Both errors are measured against the 256-spp reference. The exact
+  // image's error is the reference's own noise; the 16-spp image adds the
+  // noise of 16 times fewer stratified samples, which is several times
+  // larger (0.00036 against 0.0030 when this was written), so the exact
+  // image must be the nearer one by a clear margin.
+  const double exact = results["images"][0]["rmse"], sampled = results["images"][1]["rmse"];
+  CHECK(exact < sampled / 2);
   fs::remove_all(dir);
 }
