@@ -19,9 +19,11 @@
 // with slabs, walls and boxes between, random simplices (inputs.hpp) with
 // occluders spanned by points between them, and for n = 3 the hidden walls
 // of walls.hpp. Filtered's query from scratch at every n, its tree's
-// decision for n <= 3, Exact's query for n = 2. Case counts are in the
-// TEST_CASEs; n = 5 is [slow]. NVIS_SEED sets the seed (printed); a run that
-// decided no scene fails.
+// decision for n <= 3, Exact's query for n = 2. Scenes (fuzz + testing/):
+// n = 2, 100 + 40 fast and 900 + 400 [slow]; n = 3, 20 + 10 and the two
+// walls fast, 280 + 100 [slow]; n = 4, 20 + 25 and n = 5, 6 + 10, [slow].
+// The fast part also runs under the sanitizers. NVIS_SEED sets the seed
+// (printed); a run that decided no scene fails.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstddef>
@@ -277,11 +279,13 @@ Scene<n> simplex_scene(std::mt19937_64& rng) {
   return s;
 }
 
+// Fuzz scenes first .. last - 1 (each its own seed, so a range is the same
+// scenes whatever ran before).
 template <std::size_t n>
-void run_fuzz_scenes(std::size_t count) {
-  std::mt19937_64 rng(seed() + n);
+void run_fuzz_scenes(std::size_t first, std::size_t last) {
+  std::mt19937_64 rng(seed() + n + first);
   Tally t;
-  for (std::size_t i = 0; i < count; ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     INFO("fuzz scene " << i << " (n = " << n << ", seed " << seed() << ")");
     check_scene<n>(fuzz_scene<n>(i), kSamples<n>, rng, t);
   }
@@ -289,38 +293,25 @@ void run_fuzz_scenes(std::size_t count) {
   REQUIRE(t.decided > 0);
 }
 
+// `stream` picks the generator's stream, so that the fast and the [slow]
+// runs draw different scenes.
 template <std::size_t n>
-void run_testing_scenes(std::size_t slabs, std::size_t simplices) {
-  std::mt19937_64 rng(seed() + 10 + n);
+void run_testing_scenes(std::size_t stream, std::size_t slabs, std::size_t simplices) {
+  std::mt19937_64 rng(seed() + 10 + n + 100 * stream);
   Tally t;
   for (std::size_t i = 0; i < slabs; ++i) {
-    INFO("slab scene " << i << " (n = " << n << ")");
+    INFO("slab scene " << i << " (n = " << n << ", stream " << stream << ")");
     check_scene<n>(slab_scene<n>(rng), kSamples<n>, rng, t);
   }
   for (std::size_t i = 0; i < simplices; ++i) {
-    INFO("simplex scene " << i << " (n = " << n << ")");
+    INFO("simplex scene " << i << " (n = " << n << ", stream " << stream << ")");
     check_scene<n>(simplex_scene<n>(rng), kSamples<n>, rng, t);
   }
   print("testing/ scenes", n, t);
   REQUIRE(t.decided > 0);
 }
 
-}  // namespace
-
-TEST_CASE("visibility against the exact sweep, n = 2: fuzz scenes", "[oracle]") {
-  run_fuzz_scenes<2>(1000);
-}
-
-TEST_CASE("visibility against the exact sweep, n = 2: slabs and simplices", "[oracle]") {
-  run_testing_scenes<2>(200, 200);
-}
-
-TEST_CASE("visibility against random exact segments, n = 3: fuzz scenes", "[oracle]") {
-  run_fuzz_scenes<3>(300);
-}
-
-TEST_CASE("visibility against random exact segments, n = 3: slabs, simplices and walls", "[oracle]") {
-  run_testing_scenes<3>(60, 40);
+void run_walls() {
   std::mt19937_64 rng(seed());
   Tally t;
   const auto a = nvis::gen::unit_square(0), b = nvis::gen::unit_square(1);
@@ -331,12 +322,49 @@ TEST_CASE("visibility against random exact segments, n = 3: slabs, simplices and
   CHECK(t.partial == 2);  // the narrow plates
 }
 
-TEST_CASE("visibility against random exact segments, n = 4", "[oracle]") {
-  run_fuzz_scenes<4>(20);
-  run_testing_scenes<4>(15, 10);
+}  // namespace
+
+// Each source runs a few scenes in the fast part (also under the
+// sanitizers) and many more in [slow] (Release only).
+TEST_CASE("visibility against the exact sweep, n = 2: fuzz scenes", "[oracle]") {
+  run_fuzz_scenes<2>(0, 100);
+}
+
+TEST_CASE("visibility against the exact sweep, n = 2: more fuzz scenes", "[oracle][slow]") {
+  run_fuzz_scenes<2>(100, 1000);
+}
+
+TEST_CASE("visibility against the exact sweep, n = 2: slabs and simplices", "[oracle]") {
+  run_testing_scenes<2>(0, 20, 20);
+}
+
+TEST_CASE("visibility against the exact sweep, n = 2: more slabs and simplices", "[oracle][slow]") {
+  run_testing_scenes<2>(1, 200, 200);
+}
+
+TEST_CASE("visibility against random exact segments, n = 3: fuzz scenes", "[oracle]") {
+  run_fuzz_scenes<3>(0, 20);
+}
+
+TEST_CASE("visibility against random exact segments, n = 3: more fuzz scenes", "[oracle][slow]") {
+  run_fuzz_scenes<3>(20, 300);
+}
+
+TEST_CASE("visibility against random exact segments, n = 3: slabs, simplices and walls", "[oracle]") {
+  run_testing_scenes<3>(0, 6, 4);
+  run_walls();
+}
+
+TEST_CASE("visibility against random exact segments, n = 3: more slabs and simplices", "[oracle][slow]") {
+  run_testing_scenes<3>(1, 60, 40);
+}
+
+TEST_CASE("visibility against random exact segments, n = 4", "[oracle][slow]") {
+  run_fuzz_scenes<4>(0, 20);
+  run_testing_scenes<4>(0, 15, 10);
 }
 
 TEST_CASE("visibility against random exact segments, n = 5", "[oracle][slow]") {
-  run_fuzz_scenes<5>(6);
-  run_testing_scenes<5>(6, 4);
+  run_fuzz_scenes<5>(0, 6);
+  run_testing_scenes<5>(0, 6, 4);
 }
