@@ -32,6 +32,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nvis/instances.hpp"
@@ -66,7 +67,7 @@ std::uint64_t seed() {
 }
 
 struct Tally {
-  std::size_t scenes = 0, decided = 0, refused = 0, undecided = 0, witnesses = 0;
+  std::size_t scenes = 0, decided = 0, confirmed = 0, refused = 0, undecided = 0, witnesses = 0;
   std::size_t none = 0, partial = 0, full = 0;
   oracle::Samples samples;
 };
@@ -94,13 +95,17 @@ oracle::RatVec rat(const Point<n>& p) {
 }
 
 // Every witness judged by the oracle; none where the answer excludes it.
+// Returns which kinds of segment the witnesses show: {clear, blocked}.
 template <std::size_t n>
-void check_witnesses(const nvis::VisibilityAnswer<n>& a, const oracle::RatScene& rs, Tally& t) {
+std::pair<bool, bool> check_witnesses(const nvis::VisibilityAnswer<n>& a, const oracle::RatScene& rs,
+                                      Tally& t) {
+  std::pair<bool, bool> shown{false, false};
   if (a.visible) {
     const auto v = oracle::line_verdict(rat<n>(a.visible->a), rat<n>(a.visible->b), rs);
     INFO("visible witness: " << oracle::to_string(v));
     CHECK(v == oracle::Verdict::Clear);
     CHECK(a.visibility != Visibility::None);
+    shown.first = v == oracle::Verdict::Clear;
     ++t.witnesses;
   }
   if (a.occluded) {
@@ -108,8 +113,10 @@ void check_witnesses(const nvis::VisibilityAnswer<n>& a, const oracle::RatScene&
     INFO("occluded witness: " << oracle::to_string(v));
     CHECK(v == oracle::Verdict::Blocked);
     CHECK(a.visibility != Visibility::Full);
+    shown.second = v == oracle::Verdict::Blocked;
     ++t.witnesses;
   }
+  return shown;
 }
 
 void count(Visibility v, Tally& t) {
@@ -164,15 +171,20 @@ void judge(const Answer<n>& q, const Reference<n>& r, Tally& t) {
     return void(++t.undecided);
   }
   const std::string got(nvis::to_string(q.answer->visibility));
+  const auto [clear, blocked] = check_witnesses<n>(*q.answer, *r.scene, t);
   if constexpr (n == 2) {
     INFO("sweep: " << r.exact);
     CHECK(got == r.exact);
+    ++t.confirmed;
   } else {
     INFO("samples: " << r.samples.clear << " clear, " << r.samples.blocked << " blocked, "
                      << r.samples.grazing << " grazing");
     CHECK(oracle::refuted(got, r.samples).empty());
+    // Confirmed, not only unrefuted: each kind of segment the answer claims
+    // was shown by a sample or a checked witness.
+    const bool c = clear || r.samples.clear > 0, b = blocked || r.samples.blocked > 0;
+    t.confirmed += got == oracle::answer(c, b);
   }
-  check_witnesses<n>(*q.answer, *r.scene, t);
   count(q.answer->visibility, t);
   ++t.decided;
 }
@@ -200,11 +212,11 @@ void check_scene(const Scene<n>& s, std::size_t samples, std::mt19937_64& rng, T
 
 void print(const char* what, std::size_t n, const Tally& t) {
   std::printf(
-      "test_visibility_oracle: %s n=%zu: %zu scenes, %zu answers judged (%zu none, %zu partial, %zu full), "
+      "test_visibility_oracle: %s n=%zu: %zu scenes, %zu answers judged (%zu none, %zu partial, %zu full; "
       "%zu "
-      "refused, %zu undecided, %zu witnesses; segments %zu clear, %zu blocked, %zu grazing\n",
-      what, n, t.scenes, t.decided, t.none, t.partial, t.full, t.refused, t.undecided, t.witnesses,
-      t.samples.clear, t.samples.blocked, t.samples.grazing);
+      "confirmed), %zu refused, %zu undecided, %zu witnesses; segments %zu clear, %zu blocked, %zu grazing\n",
+      what, n, t.scenes, t.decided, t.none, t.partial, t.full, t.confirmed, t.refused, t.undecided,
+      t.witnesses, t.samples.clear, t.samples.blocked, t.samples.grazing);
 }
 
 // Segments per scene for n >= 3.
