@@ -21,10 +21,12 @@
 //     hyperplane): PPL's rays and facets, or the error for the cone PPL finds
 //     not pointed or not full-dimensional.
 // Pairs per family (ten families) and split chains per pair: 12 and up to
-// 4 chains of 4 splits at n = 2; 6, 4 of 3 at n = 3; 2, 2 of 2 at n = 4;
-// at n = 5 ([slow]: cones of up to 16,000 facets) one pair per family
-// without the both-cut one, one split, Exact only. NVIS_SEED sets the seed
-// (printed); a run that compared no cone fails.
+// 4 chains of 4 splits at n = 2; 6, 4 of 3 at n = 3; 2, 2 of 2 at n = 4
+// ([slow]: 14 minutes under the sanitizers); at n = 5 ([slow]: cones of up
+// to 16,000 facets) one pair per family without the both-cut one, one
+// split, Exact only. Hulls: 80, 48 and 24 generator sets for D = 3, 6, 10,
+// 12 for D = 15 ([slow]). NVIS_SEED sets the seed (printed); a run that
+// compared no cone fails.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -574,7 +576,7 @@ TEST_CASE("PPL: minimal polytopes and split chains, n = 3", "[ppl]") {
   check_minimal_polytopes<3>({6, true, 3, 4, true});
 }
 
-TEST_CASE("PPL: minimal polytopes and split chains, n = 4", "[ppl]") {
+TEST_CASE("PPL: minimal polytopes and split chains, n = 4", "[ppl][slow]") {
   check_minimal_polytopes<4>({2, true, 2, 2, true});
 }
 

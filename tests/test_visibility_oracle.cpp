@@ -20,9 +20,9 @@
 // occluders spanned by points between them, and for n = 3 the hidden walls
 // of walls.hpp. Filtered's query from scratch at every n, its tree's
 // decision for n <= 3, Exact's query for n = 2. Scenes (fuzz + testing/):
-// n = 2, 100 + 40 fast and 900 + 400 [slow]; n = 3, 20 + 10 and the two
-// walls fast, 280 + 100 [slow]; n = 4, 20 + 25 and n = 5, 6 + 10, [slow].
-// The fast part also runs under the sanitizers. NVIS_SEED sets the seed
+// n = 2, 50 + 20 fast and 950 + 400 [slow]; n = 3, 10 + 5 fast, 290 + 100
+// and the two walls [slow]; n = 4, 20 + 25 and n = 5, 6 + 10, [slow]. The
+// fast part also runs under the sanitizers. NVIS_SEED sets the seed
 // (printed); a run that decided no scene fails.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -336,18 +336,18 @@ void run_walls() {
 
 }  // namespace
 
-// Each source runs a few scenes in the fast part (also under the
-// sanitizers) and many more in [slow] (Release only).
+// Each source runs a few scenes in the fast part, which also runs under
+// the sanitizers (there 10 s), and many more in [slow] (Release only).
 TEST_CASE("visibility against the exact sweep, n = 2: fuzz scenes", "[oracle]") {
-  run_fuzz_scenes<2>(0, 100);
+  run_fuzz_scenes<2>(0, 50);
 }
 
 TEST_CASE("visibility against the exact sweep, n = 2: more fuzz scenes", "[oracle][slow]") {
-  run_fuzz_scenes<2>(100, 1000);
+  run_fuzz_scenes<2>(50, 1000);
 }
 
 TEST_CASE("visibility against the exact sweep, n = 2: slabs and simplices", "[oracle]") {
-  run_testing_scenes<2>(0, 20, 20);
+  run_testing_scenes<2>(0, 10, 10);
 }
 
 TEST_CASE("visibility against the exact sweep, n = 2: more slabs and simplices", "[oracle][slow]") {
@@ -355,20 +355,21 @@ TEST_CASE("visibility against the exact sweep, n = 2: more slabs and simplices",
 }
 
 TEST_CASE("visibility against random exact segments, n = 3: fuzz scenes", "[oracle]") {
-  run_fuzz_scenes<3>(0, 20);
+  run_fuzz_scenes<3>(0, 10);
 }
 
 TEST_CASE("visibility against random exact segments, n = 3: more fuzz scenes", "[oracle][slow]") {
-  run_fuzz_scenes<3>(20, 300);
+  run_fuzz_scenes<3>(10, 300);
 }
 
-TEST_CASE("visibility against random exact segments, n = 3: slabs, simplices and walls", "[oracle]") {
-  run_testing_scenes<3>(0, 6, 4);
-  run_walls();
+TEST_CASE("visibility against random exact segments, n = 3: slabs and simplices", "[oracle]") {
+  run_testing_scenes<3>(0, 3, 2);
 }
 
-TEST_CASE("visibility against random exact segments, n = 3: more slabs and simplices", "[oracle][slow]") {
+TEST_CASE("visibility against random exact segments, n = 3: more slabs and simplices, walls",
+          "[oracle][slow]") {
   run_testing_scenes<3>(1, 60, 40);
+  run_walls();
 }
 
 TEST_CASE("visibility against random exact segments, n = 4", "[oracle][slow]") {
