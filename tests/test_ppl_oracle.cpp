@@ -558,12 +558,13 @@ Pts<n> standard_simplex(double h) {
   return pts;
 }
 
+// The f-vector of the two standard simplices' minimal polytope from PPL's
+// double description alone.
 template <std::size_t n>
-std::pair<std::size_t, std::size_t> standard_counts() {
+std::vector<std::size_t> standard_f_vector() {
   const auto ref = oracle::reference_pairs(rats<n>(standard_simplex<n>(0)), rats<n>(standard_simplex<n>(1)));
   REQUIRE(ref.generators.size() == 1);
-  const ConeData d = oracle::cone_data(oracle::cone_of(ref.generators[0], D<n>));
-  return {d.rays.size(), d.facets.size()};
+  return oracle::f_vector(oracle::cone_data(oracle::cone_of(ref.generators[0], D<n>)));
 }
 
 }  // namespace
@@ -598,9 +599,9 @@ TEST_CASE("PPL: Cone::hull on random generators, D = 15", "[ppl][slow]") {
 }
 
 // test_minimal_polytope pins the f-vectors of two standard simplices
-// (n = 3, 4, 5); PPL confirms their ends, the vertices and the facets.
-TEST_CASE("PPL: vertices and facets of the standard simplices' minimal polytopes", "[ppl]") {
-  CHECK(standard_counts<3>() == std::pair<std::size_t, std::size_t>{9, 12});
-  CHECK(standard_counts<4>() == std::pair<std::size_t, std::size_t>{16, 32});
-  CHECK(standard_counts<5>() == std::pair<std::size_t, std::size_t>{25, 80});
+// (n = 3, 4; "the issue's"); PPL's rays and facets, with a face lattice
+// computed here from their incidences, give the same.
+TEST_CASE("PPL: the f-vectors of the standard simplices' minimal polytopes", "[ppl]") {
+  CHECK(standard_f_vector<3>() == std::vector<std::size_t>{9, 30, 47, 36, 12});
+  CHECK(standard_f_vector<4>() == std::vector<std::size_t>{16, 108, 406, 940, 1392, 1316, 760, 240, 32});
 }

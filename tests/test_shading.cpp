@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "nvis/kernels/error.hpp"
+#include "nvis/testing/error_rule.hpp"
 #include "shadows/image.hpp"
 #include "shadows/render.hpp"
 #include "shadows/scene/irradiance.hpp"
@@ -226,7 +227,8 @@ TEST_CASE("images: PNG and PFM round trips, RMSE and PSNR") {
                      nvis::shadows::srgb_encode(b.pixels[i][c])) <= 0.5 / 255 + 1e-9);
   nvis::shadows::write_pfm((dir / "a.pfm").string(), a);
   CHECK(nvis::shadows::rmse(nvis::shadows::read_pfm((dir / "a.pfm").string()), a) == 0.0);
-  CHECK_THROWS_AS(nvis::shadows::read_pfm((dir / "a.png").string()), nvis::Error);
+  // A PNG is not a PFM image: refused by the rule that says so.
+  CHECK(nvis_test::rule_of([&] { nvis::shadows::read_pfm((dir / "a.png").string()); }) == "image.read");
   std::filesystem::remove_all(dir);
   Image c = a;
   for (auto& p : c.pixels)

@@ -9,6 +9,7 @@
 #include "cases_ran.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/error_rule.hpp"
 #include "nvis/testing/visibility_scenes.hpp"
 #include "nvis/visibility/region/region.hpp"
 #include "nvis/visibility/tree/build.hpp"
@@ -192,7 +193,8 @@ TEST_CASE("points off B are an error") {
   } catch (const Error& e) {
     CHECK(e.rule() == "point.not_on_face");
   }
-  CHECK_THROWS_AS(visible_region(s, Point<3>{2, 0.5, 1}), Error);
+  // In B's plane but outside B: the same rule.
+  CHECK(nvis_test::rule_of([&] { visible_region(s, Point<3>{2, 0.5, 1}); }) == "point.not_on_face");
 }
 
 TEST_CASE("fractions agree with Monte-Carlo estimates, n = 2..5") {

@@ -19,6 +19,7 @@
 #include <map>
 #include <optional>
 #include <ppl.hh>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -364,6 +365,42 @@ std::string compare_pieces(const std::vector<Cone<D, K>>& pieces, const ConeData
         return "parts " + std::to_string(i) + " and " + std::to_string(j) + " overlap";
     }
   return covers(data, whole);
+}
+
+// The f-vector of a pointed full-dimensional cone from PPL's rays and
+// facets alone (vertices first, facets last): its faces are the nonempty
+// intersections of the facets' ray sets, each of dimension rank - 1 of its
+// rays (exact rationals). Every face is met by intersecting a larger one
+// with a facet, starting from the whole cone.
+inline std::vector<std::size_t> f_vector(const ConeData& c) {
+  using RaySet = std::vector<bool>;
+  std::vector<RaySet> on;
+  for (const auto& f : c.facets) {
+    RaySet s(c.rays.size());
+    for (std::size_t r = 0; r < c.rays.size(); ++r) s[r] = dot(f, c.rays[r]) == 0;
+    on.push_back(std::move(s));
+  }
+  std::set<RaySet> faces;
+  std::vector<RaySet> todo{RaySet(c.rays.size(), true)};
+  while (!todo.empty()) {
+    const RaySet face = std::move(todo.back());
+    todo.pop_back();
+    for (const auto& s : on) {
+      RaySet meet(face.size());
+      bool any = false;
+      for (std::size_t r = 0; r < face.size(); ++r) any = (meet[r] = face[r] && s[r]) || any;
+      if (any && faces.insert(meet).second) todo.push_back(std::move(meet));
+    }
+  }
+  std::vector<std::size_t> out(c.dimension - 1, 0);
+  for (const auto& face : faces) {
+    RatMatrix m;
+    for (std::size_t r = 0; r < face.size(); ++r)
+      if (face[r]) m.emplace_back(c.rays[r].begin(), c.rays[r].end());
+    const std::size_t k = rank(m, c.dimension);
+    if (k >= 1 && k < c.dimension) ++out[k - 1];
+  }
+  return out;
 }
 
 }  // namespace nvis::oracle
