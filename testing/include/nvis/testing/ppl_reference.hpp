@@ -68,10 +68,9 @@ inline PPL::Linear_Expression expr(const IntVec& v) {
   return e;
 }
 
-// The vertices of conv(pts), by PPL in the n-space: redundant points would
-// multiply the lines a ^ b, and PPL's double description of a cone with a
-// lineality space slows down badly with redundant generators (24 s instead
-// of 0.2 s for four n = 5 pairs).
+// The vertices of conv(pts), by PPL in the n-space: the crossings of all
+// segments, not only of edges, include points inside a cut part, and each
+// redundant point would add lines a ^ b to the cone's double description.
 inline std::vector<RatVec> extreme_points(const std::vector<RatVec>& pts) {
   const std::size_t n = pts.front().size();
   PPL::C_Polyhedron p(n, PPL::EMPTY);
