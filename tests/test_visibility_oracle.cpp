@@ -19,11 +19,11 @@
 // with slabs, walls and boxes between, random simplices (inputs.hpp) with
 // occluders spanned by points between them, and for n = 3 the hidden walls
 // of walls.hpp. Filtered's query from scratch at every n, its tree's
-// decision for n <= 3, Exact's query for n = 2. Case counts are in the
-// TEST_CASEs. All are [slow]: Release only, since at -O0 under the
-// sanitizers each would take minutes (in Release, n = 2 takes 17 s and
-// n = 3 7 s on this machine). NVIS_SEED sets the seed (printed); a run that
-// decided no scene fails.
+// decision for n <= 3, Exact's query for n = 2. Scenes (fuzz + testing/):
+// n = 2, 50 + 20 fast and 950 + 400 [slow]; n = 3, 10 + 5 fast, 290 + 100
+// and the two walls [slow]; n = 4, 20 + 25 and n = 5, 6 + 10, [slow]. The
+// fast part also runs under the sanitizers. NVIS_SEED sets the seed
+// (printed); a run that decided no scene fails.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstddef>
@@ -32,6 +32,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nvis/instances.hpp"
@@ -66,7 +67,7 @@ std::uint64_t seed() {
 }
 
 struct Tally {
-  std::size_t scenes = 0, decided = 0, refused = 0, undecided = 0, witnesses = 0;
+  std::size_t scenes = 0, decided = 0, confirmed = 0, refused = 0, undecided = 0, witnesses = 0;
   std::size_t none = 0, partial = 0, full = 0;
   oracle::Samples samples;
 };
@@ -94,13 +95,17 @@ oracle::RatVec rat(const Point<n>& p) {
 }
 
 // Every witness judged by the oracle; none where the answer excludes it.
+// Returns which kinds of segment the witnesses show: {clear, blocked}.
 template <std::size_t n>
-void check_witnesses(const nvis::VisibilityAnswer<n>& a, const oracle::RatScene& rs, Tally& t) {
+std::pair<bool, bool> check_witnesses(const nvis::VisibilityAnswer<n>& a, const oracle::RatScene& rs,
+                                      Tally& t) {
+  std::pair<bool, bool> shown{false, false};
   if (a.visible) {
     const auto v = oracle::line_verdict(rat<n>(a.visible->a), rat<n>(a.visible->b), rs);
     INFO("visible witness: " << oracle::to_string(v));
     CHECK(v == oracle::Verdict::Clear);
     CHECK(a.visibility != Visibility::None);
+    shown.first = v == oracle::Verdict::Clear;
     ++t.witnesses;
   }
   if (a.occluded) {
@@ -108,8 +113,10 @@ void check_witnesses(const nvis::VisibilityAnswer<n>& a, const oracle::RatScene&
     INFO("occluded witness: " << oracle::to_string(v));
     CHECK(v == oracle::Verdict::Blocked);
     CHECK(a.visibility != Visibility::Full);
+    shown.second = v == oracle::Verdict::Blocked;
     ++t.witnesses;
   }
+  return shown;
 }
 
 void count(Visibility v, Tally& t) {
@@ -164,15 +171,20 @@ void judge(const Answer<n>& q, const Reference<n>& r, Tally& t) {
     return void(++t.undecided);
   }
   const std::string got(nvis::to_string(q.answer->visibility));
+  const auto [clear, blocked] = check_witnesses<n>(*q.answer, *r.scene, t);
   if constexpr (n == 2) {
     INFO("sweep: " << r.exact);
     CHECK(got == r.exact);
+    ++t.confirmed;
   } else {
     INFO("samples: " << r.samples.clear << " clear, " << r.samples.blocked << " blocked, "
                      << r.samples.grazing << " grazing");
     CHECK(oracle::refuted(got, r.samples).empty());
+    // Confirmed, not only unrefuted: each kind of segment the answer claims
+    // was shown by a sample or a checked witness.
+    const bool c = clear || r.samples.clear > 0, b = blocked || r.samples.blocked > 0;
+    t.confirmed += got == oracle::answer(c, b);
   }
-  check_witnesses<n>(*q.answer, *r.scene, t);
   count(q.answer->visibility, t);
   ++t.decided;
 }
@@ -200,11 +212,11 @@ void check_scene(const Scene<n>& s, std::size_t samples, std::mt19937_64& rng, T
 
 void print(const char* what, std::size_t n, const Tally& t) {
   std::printf(
-      "test_visibility_oracle: %s n=%zu: %zu scenes, %zu answers judged (%zu none, %zu partial, %zu full), "
+      "test_visibility_oracle: %s n=%zu: %zu scenes, %zu answers judged (%zu none, %zu partial, %zu full; "
       "%zu "
-      "refused, %zu undecided, %zu witnesses; segments %zu clear, %zu blocked, %zu grazing\n",
-      what, n, t.scenes, t.decided, t.none, t.partial, t.full, t.refused, t.undecided, t.witnesses,
-      t.samples.clear, t.samples.blocked, t.samples.grazing);
+      "confirmed), %zu refused, %zu undecided, %zu witnesses; segments %zu clear, %zu blocked, %zu grazing\n",
+      what, n, t.scenes, t.decided, t.none, t.partial, t.full, t.confirmed, t.refused, t.undecided,
+      t.witnesses, t.samples.clear, t.samples.blocked, t.samples.grazing);
 }
 
 // Segments per scene for n >= 3.
@@ -279,11 +291,13 @@ Scene<n> simplex_scene(std::mt19937_64& rng) {
   return s;
 }
 
+// Fuzz scenes first .. last - 1 (each its own seed, so a range is the same
+// scenes whatever ran before).
 template <std::size_t n>
-void run_fuzz_scenes(std::size_t count) {
-  std::mt19937_64 rng(seed() + n);
+void run_fuzz_scenes(std::size_t first, std::size_t last) {
+  std::mt19937_64 rng(seed() + n + first);
   Tally t;
-  for (std::size_t i = 0; i < count; ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     INFO("fuzz scene " << i << " (n = " << n << ", seed " << seed() << ")");
     check_scene<n>(fuzz_scene<n>(i), kSamples<n>, rng, t);
   }
@@ -291,38 +305,25 @@ void run_fuzz_scenes(std::size_t count) {
   REQUIRE(t.decided > 0);
 }
 
+// `stream` picks the generator's stream, so that the fast and the [slow]
+// runs draw different scenes.
 template <std::size_t n>
-void run_testing_scenes(std::size_t slabs, std::size_t simplices) {
-  std::mt19937_64 rng(seed() + 10 + n);
+void run_testing_scenes(std::size_t stream, std::size_t slabs, std::size_t simplices) {
+  std::mt19937_64 rng(seed() + 10 + n + 100 * stream);
   Tally t;
   for (std::size_t i = 0; i < slabs; ++i) {
-    INFO("slab scene " << i << " (n = " << n << ")");
+    INFO("slab scene " << i << " (n = " << n << ", stream " << stream << ")");
     check_scene<n>(slab_scene<n>(rng), kSamples<n>, rng, t);
   }
   for (std::size_t i = 0; i < simplices; ++i) {
-    INFO("simplex scene " << i << " (n = " << n << ")");
+    INFO("simplex scene " << i << " (n = " << n << ", stream " << stream << ")");
     check_scene<n>(simplex_scene<n>(rng), kSamples<n>, rng, t);
   }
   print("testing/ scenes", n, t);
   REQUIRE(t.decided > 0);
 }
 
-}  // namespace
-
-TEST_CASE("visibility against the exact sweep, n = 2: fuzz scenes", "[oracle][slow]") {
-  run_fuzz_scenes<2>(1000);
-}
-
-TEST_CASE("visibility against the exact sweep, n = 2: slabs and simplices", "[oracle][slow]") {
-  run_testing_scenes<2>(200, 200);
-}
-
-TEST_CASE("visibility against random exact segments, n = 3: fuzz scenes", "[oracle][slow]") {
-  run_fuzz_scenes<3>(300);
-}
-
-TEST_CASE("visibility against random exact segments, n = 3: slabs, simplices and walls", "[oracle][slow]") {
-  run_testing_scenes<3>(60, 40);
+void run_walls() {
   std::mt19937_64 rng(seed());
   Tally t;
   const auto a = nvis::gen::unit_square(0), b = nvis::gen::unit_square(1);
@@ -333,12 +334,50 @@ TEST_CASE("visibility against random exact segments, n = 3: slabs, simplices and
   CHECK(t.partial == 2);  // the narrow plates
 }
 
+}  // namespace
+
+// Each source runs a few scenes in the fast part, which also runs under
+// the sanitizers (there 10 s), and many more in [slow] (Release only).
+TEST_CASE("visibility against the exact sweep, n = 2: fuzz scenes", "[oracle]") {
+  run_fuzz_scenes<2>(0, 50);
+}
+
+TEST_CASE("visibility against the exact sweep, n = 2: more fuzz scenes", "[oracle][slow]") {
+  run_fuzz_scenes<2>(50, 1000);
+}
+
+TEST_CASE("visibility against the exact sweep, n = 2: slabs and simplices", "[oracle]") {
+  run_testing_scenes<2>(0, 10, 10);
+}
+
+TEST_CASE("visibility against the exact sweep, n = 2: more slabs and simplices", "[oracle][slow]") {
+  run_testing_scenes<2>(1, 200, 200);
+}
+
+TEST_CASE("visibility against random exact segments, n = 3: fuzz scenes", "[oracle]") {
+  run_fuzz_scenes<3>(0, 10);
+}
+
+TEST_CASE("visibility against random exact segments, n = 3: more fuzz scenes", "[oracle][slow]") {
+  run_fuzz_scenes<3>(10, 300);
+}
+
+TEST_CASE("visibility against random exact segments, n = 3: slabs and simplices", "[oracle]") {
+  run_testing_scenes<3>(0, 3, 2);
+}
+
+TEST_CASE("visibility against random exact segments, n = 3: more slabs and simplices, walls",
+          "[oracle][slow]") {
+  run_testing_scenes<3>(1, 60, 40);
+  run_walls();
+}
+
 TEST_CASE("visibility against random exact segments, n = 4", "[oracle][slow]") {
-  run_fuzz_scenes<4>(20);
-  run_testing_scenes<4>(15, 10);
+  run_fuzz_scenes<4>(0, 20);
+  run_testing_scenes<4>(0, 15, 10);
 }
 
 TEST_CASE("visibility against random exact segments, n = 5", "[oracle][slow]") {
-  run_fuzz_scenes<5>(6);
-  run_testing_scenes<5>(6, 4);
+  run_fuzz_scenes<5>(0, 6);
+  run_testing_scenes<5>(0, 6, 4);
 }

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <random>
 
+#include "cases_ran.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
+#include "nvis/testing/error_rule.hpp"
 #include "nvis/testing/visibility_scenes.hpp"
 #include "nvis/visibility/region/region.hpp"
 #include "nvis/visibility/tree/build.hpp"
@@ -54,6 +56,7 @@ void fractions_match_sampling(const Pts<n>& a, const Pts<n>& b, const std::vecto
       ++counted;
       seen += v == 0;
     }
+    nvis_test::require_ran(counted, "Monte-Carlo samples");
     const double est = static_cast<double>(seen) / static_cast<double>(counted);
     const double sigma =
         std::sqrt(std::max(r.fraction * (1 - r.fraction), 1e-4) / static_cast<double>(counted));
@@ -190,7 +193,8 @@ TEST_CASE("points off B are an error") {
   } catch (const Error& e) {
     CHECK(e.rule() == "point.not_on_face");
   }
-  CHECK_THROWS_AS(visible_region(s, Point<3>{2, 0.5, 1}), Error);
+  // In B's plane but outside B: the same rule.
+  CHECK(nvis_test::rule_of([&] { visible_region(s, Point<3>{2, 0.5, 1}); }) == "point.not_on_face");
 }
 
 TEST_CASE("fractions agree with Monte-Carlo estimates, n = 2..5") {
