@@ -98,7 +98,7 @@ TEST_CASE("a seconds limit stops a slow query promptly, and the next line is ans
   CHECK(r.cpu_seconds < 10 * seconds);
 }
 
-TEST_CASE("--limit-seconds is the default for lines without a limit; a line's limit replaces it") {
+TEST_CASE("the option --limit-seconds is the default for lines without a limit; a line's limit replaces it") {
   json slow = slow_query(2);
   slow["id"] = 1;
   json own = with_limit(slow_query(3), {{"seconds", 0.2}});
