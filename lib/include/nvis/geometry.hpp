@@ -6,4 +6,5 @@
 #include "nvis/geometry/line_space.hpp"
 #include "nvis/geometry/orientation.hpp"
 #include "nvis/geometry/point.hpp"
+#include "nvis/geometry/segment.hpp"
 #include "nvis/geometry/stabs.hpp"

@@ -26,32 +26,14 @@
 #include "nvis/visibility/shaft/blocked.hpp"
 #include "nvis/visibility/tree/build.hpp"
 #include "nvis/visibility/tree/cells.hpp"
+#include "nvis/visibility/answer.hpp"
+#include "nvis/visibility/witness/early.hpp"
 #include "nvis/visibility/witness/grassmann.hpp"
 #include "nvis/visibility/witness/quadric_witness.hpp"
 #include "nvis/visibility/witness/sampled.hpp"
 #include "nvis/visibility/witness/witness.hpp"
 
 namespace nvis {
-
-enum class Visibility { None, Partial, Full };
-
-constexpr std::string_view to_string(Visibility v) {
-  switch (v) {
-    case Visibility::None:
-      return "none";
-    case Visibility::Partial:
-      return "partial";
-    case Visibility::Full:
-      return "full";
-  }
-  return "?";
-}
-
-template <std::size_t n>
-struct VisibilityAnswer {
-  Visibility visibility = Visibility::Full;
-  std::optional<Segment<n>> visible, occluded;
-};
 
 namespace detail {
 
@@ -216,7 +198,8 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
   return detail::decide<K, n>(s, occluded_has_measure<K, n>(s), std::nullopt, std::nullopt, {}, refine_depth);
 }
 
-// The query from scratch. Lazy: the sampled pre-pass (sampled.hpp) answers
+// The query from scratch. Lazy: the pre-pass before the shaft (early.hpp),
+// then the sampled pre-pass (sampled.hpp), answers
 // `partial` without a tree when two of its lines prove it, and `full` when
 // it found a visible line and no occluder blocks lines of positive measure
 // (blocked.hpp). Otherwise the tree is built from the same admitted
@@ -226,11 +209,27 @@ VisibilityAnswer<n> visibility(const VisibilityStructure<K, n>& s, int refine_de
 template <class K, std::size_t n>
 VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                const std::vector<std::vector<Point<n>>>& occluders) {
-  auto s = visibility_input<K, n>(a, b, occluders);
-  auto blockers = admitted_per_piece<K, n>(s, s.stats);
-  const SampledWitnesses<n> w = sampled_witnesses<K, n>(s, blockers);
-  if (w.partial()) return {Visibility::Partial, w.visible, w.occluded};
+  InputFaces<n> faces = input_faces<K, n>(a, b, occluders);
+  // Certified kernels only: Double's answers and refusals stay the shaft's.
+  EarlyPrepass<n> first;
+  if constexpr (K::certified) {
+    first = early_prepass<K, n>(faces);
+    if (auto e = first.answer()) return *e;
+    // Visible and not occluded is full: decided with conv(A u B) alone.
+    if (first.witnesses.visible && !first.witnesses.occluded &&
+        !occluded_has_measure<K, n>(shaft_frame<K, n>(faces.a, faces.b), faces.occluders))
+      return {Visibility::Full, first.witnesses.visible, std::nullopt};
+  }
+  auto s = visibility_input<K, n>(a, b, occluders, std::move(faces));
   const bool occluded = occluded_has_measure<K, n>(s);
+  auto blockers = admitted_per_piece<K, n>(s, s.stats);
+  // Only the exactly aimed candidates are new after the early step.
+  SampledWitnesses<n> w = first.witnesses;
+  if (!first.ran)
+    w = sampled_witnesses<K, n>(s, blockers);
+  else if (!w.occluded)
+    detail::aim_exactly<K, n>(s, blockers, SampleBudget{}.aim_targets, w);
+  if (w.partial()) return {Visibility::Partial, w.visible, w.occluded};
   if (w.visible && !occluded) return {Visibility::Full, w.visible, std::nullopt};
   detail::EarlyLeaves<K, n> early{s, occluded, w.visible, w.occluded, {}};
   if (!build_tree_until<K, n>(s, std::move(blockers), early)) {

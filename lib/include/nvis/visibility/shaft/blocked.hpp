@@ -25,6 +25,7 @@
 // Both labels of an answer are then settled for `occluded` by this test
 // (visibility.hpp); the tree is needed only for `visible`.
 #include <cstddef>
+#include <vector>
 
 #include "nvis/polytope/face_pair.hpp"
 #include "nvis/visibility/region/face_chart.hpp"
@@ -50,12 +51,18 @@ bool blocks_positive_measure(const Shaft<K, n>& shaft, const Face<n>& O) {
   return true;
 }
 
-// Does some occluder block lines of positive measure between A and B?
+// Does some occluder block lines of positive measure between A and B? The
+// shaft needs only its frame (shaft_frame), not its pieces.
+template <class K, std::size_t n>
+bool occluded_has_measure(const Shaft<K, n>& shaft, const std::vector<Face<n>>& occluders) {
+  for (const auto& o : occluders)
+    if (blocks_positive_measure<K, n>(shaft, o)) return true;
+  return false;
+}
+
 template <class K, std::size_t n>
 bool occluded_has_measure(const VisibilityStructure<K, n>& s) {
-  for (const auto& o : s.occluders)
-    if (blocks_positive_measure<K, n>(s.shaft, o)) return true;
-  return false;
+  return occluded_has_measure<K, n>(s.shaft, s.occluders);
 }
 
 }  // namespace nvis

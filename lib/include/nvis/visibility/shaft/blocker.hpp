@@ -67,46 +67,86 @@ typename K::template Vec<D> oriented(const typename K::template Vec<D>& v, int s
 
 }  // namespace detail
 
-// The blocker of O for one piece, or nullopt when O' is empty. An empty O'
-// blocks nothing whatever the options: its planes, inserted, would label
-// occluded the lines through O itself, such as every line through an
-// occluder lying in H_A (found by nvis-fuzz, tests/test_fuzz_found_visibility.cpp).
-// With cull off, an O' outside conv(A u B) still gets its planes (for the
-// node counts of the plain construction); no line of the piece stabs its
-// relative interior, so they label no real line occluded.
+// The covectors of F's boundary flats, oriented as in the proof of
+// Theorem 3: a line strictly stabs relint F iff its signs against all of
+// them are strictly positive, or all strictly negative.
+template <class K, std::size_t n>
+Blocker<K, n> boundary_blocker(const Face<n>& F) {
+  Blocker<K, n> out;
+  const HPoint<n> g = F.off_plane;
+  for (std::size_t k = 0; k < F.boundary.size(); ++k) {
+    const Flat<n>& f = F.boundary[k];
+    Sign s = Sign::Zero;
+    for (std::size_t v = 0; v < F.vertices.size() && s == Sign::Zero; ++v)
+      s = side<K, n>(homogeneous<n>(F.vertices[v]), g, f);
+    out.planes.push_back(flat_vec<K, n>(f.points, to_int(s) * f.orientation));
+    out.ids.push_back(static_cast<std::uint32_t>(k));
+  }
+  return out;
+}
+
+namespace detail {
+
+// The blocker of O' = O inside the wedge wa >= 0, wb >= 0, for an O' known
+// to have a relative interior: O's boundary flats, and the wedge's flats
+// where the wedge cuts O.
+template <class K, std::size_t n>
+Blocker<K, n> clipped_blocker(const HVec<K, n>& wa, const HVec<K, n>& wb, const Face<n>& O,
+                              const std::vector<HVec<K, n>>& verts) {
+  Blocker<K, n> out = boundary_blocker<K, n>(O);
+  const HVec<K, n> omega = hyperplane_covector<K, n>(O);
+  const int og = to_int(K::sign_dot(omega, hpoint_vec<K, n>(O.off_plane)));
+  const HVec<K, n>* wedge[2] = {&wa, &wb};
+  for (std::size_t c = 0; c < 2; ++c) {
+    if (!sides_of<K, n + 1>(*wedge[c], verts).negative) continue;  // the wedge does not cut O
+    // h . (x ^ g) = w(x) omega(g) for x in H_O: positive inside O' once
+    // multiplied by sign(omega(g)).
+    out.planes.push_back(oriented<K, line_space_dim<n>>(meet_covector<K, n>(*wedge[c], omega), og));
+    out.ids.push_back(static_cast<std::uint32_t>(O.boundary.size() + c));
+  }
+  return out;
+}
+
+// O's vertices kept by the wedge (clip_points by wa, then wb), or nullopt
+// when O' has no relative interior.
+template <class K, std::size_t n>
+std::optional<std::vector<HVec<K, n>>> wedge_part(const HVec<K, n>& wa, const HVec<K, n>& wb,
+                                                  const std::vector<HVec<K, n>>& verts) {
+  const auto in_a = clip_points<K, n>(verts, wa);
+  return in_a ? clip_points<K, n>(*in_a, wb) : std::nullopt;
+}
+
+}  // namespace detail
+
+// The blocker of O' = O inside the wedge wa >= 0, wb >= 0 (H_A and H_B
+// oriented towards the other face), or nullopt when O' is empty. An empty
+// O' blocks nothing: its planes, inserted, would label occluded the lines
+// through O itself, such as every line through an occluder lying in H_A
+// (found by nvis-fuzz, tests/test_fuzz_found_visibility.cpp).
+template <class K, std::size_t n>
+std::optional<Blocker<K, n>> wedge_blocker(const HVec<K, n>& wa, const HVec<K, n>& wb, const Face<n>& O) {
+  const auto verts = vertex_vecs<K, n>(O);
+  if (!detail::wedge_part<K, n>(wa, wb, verts)) return std::nullopt;
+  return detail::clipped_blocker<K, n>(wa, wb, O, verts);
+}
+
+// The blocker of O for one piece, or nullopt when O' is empty or, with
+// `cull`, lies outside conv(A u B). With cull off, an O' outside conv(A u B)
+// still gets its planes (for the node counts of the plain construction);
+// no line of the piece stabs its relative interior, so they label no real
+// line occluded.
 template <class K, std::size_t n>
 std::optional<Blocker<K, n>> make_blocker(const Shaft<K, n>& shaft, const ShaftPiece<K, n>& piece,
                                           const Face<n>& O, bool cull = true) {
   const HVec<K, n> wa = detail::oriented<K, n + 1>(shaft.ha, piece.sigma_a);
   const HVec<K, n> wb = detail::oriented<K, n + 1>(shaft.hb, piece.sigma_b);
   const auto verts = vertex_vecs<K, n>(O);
-  const auto in_a = detail::clip_points<K, n>(verts, wa);
-  const auto in_ab = in_a ? detail::clip_points<K, n>(*in_a, wb) : std::nullopt;
+  const auto in_ab = detail::wedge_part<K, n>(wa, wb, verts);
   if (!in_ab) return std::nullopt;
   if (cull)
     for (const auto& f : shaft.hull)
       if (!sides_of<K, n + 1>(f, *in_ab).positive) return std::nullopt;  // O' outside conv(A u B)
-  Blocker<K, n> out;
-  const HPoint<n> g = O.off_plane;
-  for (std::size_t k = 0; k < O.boundary.size(); ++k) {
-    const Flat<n>& f = O.boundary[k];
-    Sign s = Sign::Zero;
-    for (std::size_t v = 0; v < O.vertices.size() && s == Sign::Zero; ++v)
-      s = side<K, n>(homogeneous<n>(O.vertices[v]), g, f);
-    out.planes.push_back(flat_vec<K, n>(f.points, to_int(s) * f.orientation));
-    out.ids.push_back(static_cast<std::uint32_t>(k));
-  }
-  const HVec<K, n> omega = hyperplane_covector<K, n>(O);
-  const int og = to_int(K::sign_dot(omega, hpoint_vec<K, n>(g)));
-  const HVec<K, n>* wedge[2] = {&wa, &wb};
-  for (std::size_t c = 0; c < 2; ++c) {
-    if (!sides_of<K, n + 1>(*wedge[c], verts).negative) continue;  // the wedge does not cut O
-    // h . (x ^ g) = w(x) omega(g) for x in H_O: positive inside O' once
-    // multiplied by sign(omega(g)).
-    out.planes.push_back(detail::oriented<K, line_space_dim<n>>(meet_covector<K, n>(*wedge[c], omega), og));
-    out.ids.push_back(static_cast<std::uint32_t>(O.boundary.size() + c));
-  }
-  return out;
+  return detail::clipped_blocker<K, n>(wa, wb, O, verts);
 }
 
 }  // namespace nvis

@@ -46,13 +46,23 @@ int strict_side(const HVec<K, n>& h, const std::vector<HVec<K, n>>& pts) {
 
 }  // namespace detail
 
+// The shaft without its pieces: the faces, their hyperplanes and
+// configuration, and the facets of conv(A u B), which are all that the
+// n-space test of blocked.hpp needs.
 template <class K, std::size_t n>
-Shaft<K, n> make_shaft(const Face<n>& A, const Face<n>& B) {
+Shaft<K, n> shaft_frame(const Face<n>& A, const Face<n>& B) {
   const FacePair<K, n> p = classify<K, n>(A, B);
   Shaft<K, n> s{A, B, p.ha, p.hb, p.configuration, {}, {}, {}};
   std::vector<HVec<K, n>> ab = p.a;
   ab.insert(ab.end(), p.b.begin(), p.b.end());
   s.hull = Cone<n + 1, K>::hull(ab).facets();
+  return s;
+}
+
+template <class K, std::size_t n>
+Shaft<K, n> make_shaft(const Face<n>& A, const Face<n>& B) {
+  Shaft<K, n> s = shaft_frame<K, n>(A, B);
+  const FacePair<K, n> p = classify<K, n>(A, B);
   std::size_t pair = 0;
   for (const auto& [a, b] : regular_pairs<K, n>(A, B, p)) {
     std::vector<LineCone<K, n>> cones;

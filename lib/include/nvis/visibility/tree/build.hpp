@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nvis/visibility/tree/builder.hpp"
@@ -25,22 +26,43 @@ Face<n> named_face(const std::vector<Point<n>>& pts, const std::string& what) {
 
 }  // namespace detail
 
+// The query's faces, checked (make_face), each error naming its face.
+template <std::size_t n>
+struct InputFaces {
+  Face<n> a, b;
+  std::vector<Face<n>> occluders;
+};
+
+template <class K, std::size_t n>
+InputFaces<n> input_faces(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
+                          const std::vector<std::vector<Point<n>>>& occluders) {
+  InputFaces<n> f{detail::named_face<K, n>(a, "face a"), detail::named_face<K, n>(b, "face b"), {}};
+  for (std::size_t i = 0; i < occluders.size(); ++i)
+    f.occluders.push_back(detail::named_face<K, n>(occluders[i], "occluder " + std::to_string(i)));
+  return f;
+}
+
 // The structure's input, faces and shaft, without the tree: what both the
 // builder and the lazy `visible` pre-pass (sampled.hpp) start from.
 template <class K, std::size_t n>
 VisibilityStructure<K, n> visibility_input(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                            const std::vector<std::vector<Point<n>>>& occluders,
-                                           BuildOptions options = {}) {
+                                           InputFaces<n> faces, BuildOptions options = {}) {
   VisibilityStructure<K, n> s;
   s.a_points = a;
   s.b_points = b;
   s.occluder_points = occluders;
   s.options = options;
-  const Face<n> A = detail::named_face<K, n>(a, "face a"), B = detail::named_face<K, n>(b, "face b");
-  for (std::size_t i = 0; i < occluders.size(); ++i)
-    s.occluders.push_back(detail::named_face<K, n>(occluders[i], "occluder " + std::to_string(i)));
-  s.shaft = make_shaft<K, n>(A, B);
+  s.occluders = std::move(faces.occluders);
+  s.shaft = make_shaft<K, n>(faces.a, faces.b);
   return s;
+}
+
+template <class K, std::size_t n>
+VisibilityStructure<K, n> visibility_input(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
+                                           const std::vector<std::vector<Point<n>>>& occluders,
+                                           BuildOptions options = {}) {
+  return visibility_input<K, n>(a, b, occluders, input_faces<K, n>(a, b, occluders), options);
 }
 
 // The tree of a structure from visibility_input. `blockers[p]`, when given,

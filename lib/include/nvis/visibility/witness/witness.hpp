@@ -25,17 +25,13 @@
 #include <vector>
 
 #include "nvis/geometry/point.hpp"
+#include "nvis/geometry/segment.hpp"
 #include "nvis/kernels/budget.hpp"
 #include "nvis/visibility/shaft/line_maps.hpp"
 #include "nvis/visibility/shaft/shaft.hpp"
 #include "nvis/visibility/witness/exact_witness.hpp"
 
 namespace nvis {
-
-template <std::size_t n>
-struct Segment {
-  Point<n> a, b;
-};
 
 namespace detail {
 
