@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "nvis/geometry/flat.hpp"
+#include "nvis/geometry/stabs.hpp"
 #include "nvis/instances.hpp"
 #include "nvis/visibility/visibility.hpp"
 #include "query/op.hpp"
@@ -35,25 +36,56 @@ nvis::HPoint<3> hpoint(const json& p) {
   return nvis::homogeneous<3>(p.get<nvis::Point<3>>());
 }
 
-double time_side(const json& cases, int runs, int repeat) {
+// The loops take their inputs prebuilt (homogeneous points, faces), so they
+// time the predicate alone: the Python batches also read and check arrays.
+// Each returns the median and the sum of the answers of one pass, which
+// overhead.py compares with its own (same inputs, same kernel).
+json time_side(const json& cases, int runs, int repeat) {
   std::vector<std::array<nvis::HPoint<3>, 2>> lines;
   std::vector<nvis::Flat<3>> flats;
   for (const auto& c : cases) {
     lines.push_back({hpoint(c["line"][0]), hpoint(c["line"][1])});
     flats.push_back({{hpoint(c["flat"][0]), hpoint(c["flat"][1])}});
   }
-  int sum = 0;
+  long sum = 0;
   const double ns = median_ns(runs, lines.size() * repeat, [&] {
     for (int k = 0; k < repeat; ++k)
       for (std::size_t i = 0; i < lines.size(); ++i)
         sum += nvis::to_int(nvis::side<nvis::Filtered, 3>(lines[i][0], lines[i][1], flats[i]));
   });
-  std::cerr << "checksum " << sum << "\n";
-  return ns;
+  return {{"ns", ns}, {"sum", sum / (runs * repeat)}};
 }
 
 std::vector<nvis::Point<3>> points(const json& face) {
   return face.get<std::vector<nvis::Point<3>>>();
+}
+
+// stabs of every line against one face, built once.
+json time_stabs_shared(const json& lines, const json& face, int runs, int repeat) {
+  const auto ls = lines.get<std::vector<std::array<nvis::Point<3>, 2>>>();
+  const auto f = nvis::make_face<nvis::Filtered, 3>(points(face));
+  long sum = 0;
+  const double ns = median_ns(runs, ls.size() * repeat, [&] {
+    for (int k = 0; k < repeat; ++k)
+      for (const auto& l : ls) sum += static_cast<int>(nvis::stabs<nvis::Filtered, 3>(l[0], l[1], f));
+  });
+  return {{"ns", ns}, {"sum", sum / (runs * repeat)}};
+}
+
+// stabs of line i against face i: each face is built in the loop, as a
+// caller holding points must.
+json time_stabs_each(const json& lines, const json& faces, int runs, int repeat) {
+  const auto ls = lines.get<std::vector<std::array<nvis::Point<3>, 2>>>();
+  std::vector<std::vector<nvis::Point<3>>> fs;
+  for (const auto& f : faces) fs.push_back(points(f));
+  long sum = 0;
+  const double ns = median_ns(runs, ls.size() * repeat, [&] {
+    for (int k = 0; k < repeat; ++k)
+      for (std::size_t i = 0; i < ls.size(); ++i)
+        sum += static_cast<int>(
+            nvis::stabs<nvis::Filtered, 3>(ls[i][0], ls[i][1], nvis::make_face<nvis::Filtered, 3>(fs[i])));
+  });
+  return {{"ns", ns}, {"sum", sum / (runs * repeat)}};
 }
 
 json time_visible(const json& scene, int runs) {
@@ -79,6 +111,10 @@ int main(int argc, char** argv) {
   const json inputs = json::parse(in);
   const int runs = inputs["runs"];
   json out = time_visible(inputs["visible"], runs);
-  out["side_ns"] = time_side(inputs["side"], runs, inputs["repeat"]);
+  const int repeat = inputs["repeat"];
+  out["side"] = time_side(inputs["side"], runs, repeat);
+  const json& st = inputs["stabs"];
+  out["stabs_shared"] = time_stabs_shared(st["lines"], st["face"], runs, repeat);
+  out["stabs_each"] = time_stabs_each(st["lines"], st["faces"], runs, repeat);
   std::cout << out.dump() << "\n";
 }

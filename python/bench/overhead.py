@@ -28,6 +28,16 @@ def side_inputs(rng, m=500):
     return lines, flats
 
 
+def stabs_inputs(rng, m=500):
+    """Lines across z = 0 against one square of z = 0 (shared) and against m
+    random triangles (one each), so the answers mix interior and miss."""
+    ends = rng.uniform(-2, 2, size=(m, 2, 2))
+    lines = np.concatenate([ends, np.array([-4.0, 4.0]).reshape(1, 2, 1).repeat(m, 0)], axis=2)
+    square = np.array([[-1.0, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]])
+    triangles = rng.uniform(-1.5, 1.5, size=(m, 3, 3))
+    return lines, square, triangles
+
+
 def visible_scene(rng):
     """A and B facing squares, 10 small triangles between them (partial)."""
     a = [[0, 0, 0], [4, 0, 0], [4, 4, 0], [0, 4, 0]]
@@ -48,7 +58,7 @@ def median_ns(f, calls, runs=RUNS):
     return statistics.median(per_call)
 
 
-def python_times(lines, flats, scene):
+def python_times(lines, flats, stabs, scene):
     cases = [(l.tolist(), f.tolist()) for l, f in zip(lines, flats)]
     arrays = list(zip(lines, flats))
     side = nvis.side
@@ -72,6 +82,16 @@ def python_times(lines, flats, scene):
         for _ in range(REPEAT):
             nvis.side_many(lines, flats)
 
+    st_lines, square, triangles = stabs
+
+    def stabs_shared():
+        for _ in range(REPEAT):
+            nvis.stabs_many(st_lines, square)
+
+    def stabs_each():
+        for _ in range(REPEAT):
+            nvis.stabs_many(st_lines, triangles)
+
     def empty_loop():
         for _ in range(REPEAT):
             for l, f in cases:
@@ -84,6 +104,8 @@ def python_times(lines, flats, scene):
         "side_numpy": median_ns(numpy_rows, calls),
         "side_keywords": median_ns(keywords, calls),
         "side_many": median_ns(batch, calls),
+        "stabs_shared": median_ns(stabs_shared, REPEAT * len(st_lines)),
+        "stabs_each": median_ns(stabs_each, REPEAT * len(st_lines)),
         "loop": median_ns(empty_loop, calls),
         "visible": median_ns(lambda: nvis.visible(a=a, b=b, occluders=occ), 1),
     }
@@ -95,21 +117,32 @@ def main():
     rng = np.random.default_rng(7)
     lines, flats = side_inputs(rng)
     scene = visible_scene(rng)
+    stabs = stabs_inputs(rng)
     with tempfile.NamedTemporaryFile("w", suffix=".json") as f:
         json.dump({"runs": RUNS, "repeat": REPEAT,
                    "side": [{"line": l.tolist(), "flat": fl.tolist()} for l, fl in zip(lines, flats)],
+                   "stabs": {"lines": stabs[0].tolist(), "face": stabs[1].tolist(), "faces": stabs[2].tolist()},
                    "visible": {"a": scene[0], "b": scene[1], "occluders": scene[2]}}, f)
         f.flush()
         cpp = json.loads(subprocess.run([sys.argv[1], f.name], check=True, capture_output=True,
                                         text=True).stdout)
-    py = python_times(lines, flats, scene)
+    # The same inputs and kernel on both sides: the answers must agree.
+    sums = {"side": int(nvis.side_many(lines, flats).sum()),
+            "stabs_shared": int(nvis.stabs_many(stabs[0], stabs[1]).sum()),
+            "stabs_each": int(nvis.stabs_many(stabs[0], stabs[2]).sum())}
+    for key, total in sums.items():
+        assert cpp[key]["sum"] == total, (key, cpp[key]["sum"], total)
+    py = python_times(lines, flats, stabs, scene)
     print(f"visibility of the scene: {nvis.visible(a=scene[0], b=scene[1], occluders=scene[2]).visibility}")
     print("| call | C++ (median) | Python (median) | Python - C++ | ratio |")
     print("| --- | ---: | ---: | ---: | ---: |")
-    side = cpp["side_ns"]
-    for name, key in [("side n=3, lists", "side_lists"), ("side n=3, NumPy rows", "side_numpy"),
-                      ("side n=3, keywords", "side_keywords"), ("side_many n=3, per case", "side_many")]:
-        print(f"| {name} | {side:.0f} ns | {py[key]:.0f} ns | {py[key] - side:.0f} ns | {py[key] / side:.2f} |")
+    rows = [("side n=3, lists", "side", "side_lists"), ("side n=3, NumPy rows", "side", "side_numpy"),
+            ("side n=3, keywords", "side", "side_keywords"), ("side_many n=3, per case", "side", "side_many"),
+            ("stabs_many n=3, one square for all, per case", "stabs_shared", "stabs_shared"),
+            ("stabs_many n=3, a triangle each, per case", "stabs_each", "stabs_each")]
+    for name, c_key, key in rows:
+        c = cpp[c_key]["ns"]
+        print(f"| {name} | {c:.0f} ns | {py[key]:.0f} ns | {py[key] - c:.0f} ns | {py[key] / c:.2f} |")
     print(f"| (empty Python loop, per case) | | {py['loop']:.0f} ns | | |")
     for name, key in [("visible, 10 occluders (visibility<Filtered,3>)", "visible_ns"),
                       ("visible, 10 occluders (the op, JSON in C++)", "visible_op_ns")]:
