@@ -2,10 +2,12 @@
 
 Writes the inputs to a JSON file, runs the C++ loop on them
 (nvis_py_overhead, built with `cmake --build BUILD --target
-nvis_py_overhead`), times the same calls from Python, and prints a Markdown
-table of medians over the runs, with the ratios of this one run:
+nvis_py_overhead`), checks that both give the same answers, then times the
+C++ loops and the same calls from Python back to back, ROUNDS times, and
+prints a Markdown table of medians over the rounds with the range of the
+rounds' ratios:
 
-    python3 python/bench/overhead.py BUILD/python/nvis_py_overhead_path
+    python3 python/bench/overhead.py BUILD/python/nvis_py_overhead [ROUNDS]
 """
 import json
 import statistics
@@ -20,6 +22,9 @@ import nvis
 
 RUNS = 21
 REPEAT = 20
+# The machine is shared: C++ and Python are timed back to back in each
+# round, and the rounds' ratios are reported, not one pair of medians.
+ROUNDS = 7
 
 
 def side_inputs(rng, m=500):
@@ -111,9 +116,41 @@ def python_times(lines, flats, stabs, scene):
     }
 
 
+def cpp_times(program, inputs_path):
+    return json.loads(subprocess.run([program, inputs_path], check=True, capture_output=True, text=True).stdout)
+
+
+ROWS = [("side n=3, lists", "side", "side_lists"), ("side n=3, NumPy rows", "side", "side_numpy"),
+        ("side n=3, keywords", "side", "side_keywords"), ("side_many n=3, per case", "side", "side_many"),
+        ("stabs_many n=3, one square for all, per case", "stabs_shared", "stabs_shared"),
+        ("stabs_many n=3, a triangle each, per case", "stabs_each", "stabs_each")]
+VISIBLE_ROWS = [("visible, 10 occluders (visibility<Filtered,3>)", "visible_ns"),
+                ("visible, 10 occluders (the op, JSON in C++)", "visible_op_ns")]
+
+
+def print_table(rounds):
+    """Medians over the rounds; each ratio is one round's, C++ and Python
+    timed back to back, and the table gives their median and range."""
+    med = statistics.median
+    print("| call | C++ (median) | Python (median) | Python - C++ | ratio (median) | ratio (range) |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: |")
+    for name, c_key, key in ROWS:
+        c, p = [r[0][c_key]["ns"] for r in rounds], [r[1][key] for r in rounds]
+        ratios = [y / x for x, y in zip(c, p)]
+        print(f"| {name} | {med(c):.0f} ns | {med(p):.0f} ns | {med(p) - med(c):.0f} ns | {med(ratios):.2f} "
+              f"| {min(ratios):.2f}-{max(ratios):.2f} |")
+    print(f"| (empty Python loop, per case) | | {med(r[1]['loop'] for r in rounds):.0f} ns | | | |")
+    for name, key in VISIBLE_ROWS:
+        c, p = [r[0][key] for r in rounds], [r[1]["visible"] for r in rounds]
+        ratios = [y / x for x, y in zip(c, p)]
+        print(f"| {name} | {med(c) / 1e3:.1f} µs | {med(p) / 1e3:.1f} µs | {(med(p) - med(c)) / 1e3:.1f} µs "
+              f"| {med(ratios):.2f} | {min(ratios):.2f}-{max(ratios):.2f} |")
+
+
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) not in (2, 3):
         raise SystemExit(__doc__)
+    count = int(sys.argv[2]) if len(sys.argv) == 3 else ROUNDS
     rng = np.random.default_rng(7)
     lines, flats = side_inputs(rng)
     scene = visible_scene(rng)
@@ -124,31 +161,17 @@ def main():
                    "stabs": {"lines": stabs[0].tolist(), "face": stabs[1].tolist(), "faces": stabs[2].tolist()},
                    "visible": {"a": scene[0], "b": scene[1], "occluders": scene[2]}}, f)
         f.flush()
-        cpp = json.loads(subprocess.run([sys.argv[1], f.name], check=True, capture_output=True,
-                                        text=True).stdout)
-    # The same inputs and kernel on both sides: the answers must agree.
-    sums = {"side": int(nvis.side_many(lines, flats).sum()),
-            "stabs_shared": int(nvis.stabs_many(stabs[0], stabs[1]).sum()),
-            "stabs_each": int(nvis.stabs_many(stabs[0], stabs[2]).sum())}
-    for key, total in sums.items():
-        assert cpp[key]["sum"] == total, (key, cpp[key]["sum"], total)
-    py = python_times(lines, flats, stabs, scene)
+        # The same inputs and kernel on both sides: the answers must agree.
+        cpp = cpp_times(sys.argv[1], f.name)
+        sums = {"side": int(nvis.side_many(lines, flats).sum()),
+                "stabs_shared": int(nvis.stabs_many(stabs[0], stabs[1]).sum()),
+                "stabs_each": int(nvis.stabs_many(stabs[0], stabs[2]).sum())}
+        for key, total in sums.items():
+            assert cpp[key]["sum"] == total, (key, cpp[key]["sum"], total)
+        rounds = [(cpp_times(sys.argv[1], f.name), python_times(lines, flats, stabs, scene)) for _ in range(count)]
     print(f"visibility of the scene: {nvis.visible(a=scene[0], b=scene[1], occluders=scene[2]).visibility}")
-    print("| call | C++ (median) | Python (median) | Python - C++ | ratio |")
-    print("| --- | ---: | ---: | ---: | ---: |")
-    rows = [("side n=3, lists", "side", "side_lists"), ("side n=3, NumPy rows", "side", "side_numpy"),
-            ("side n=3, keywords", "side", "side_keywords"), ("side_many n=3, per case", "side", "side_many"),
-            ("stabs_many n=3, one square for all, per case", "stabs_shared", "stabs_shared"),
-            ("stabs_many n=3, a triangle each, per case", "stabs_each", "stabs_each")]
-    for name, c_key, key in rows:
-        c = cpp[c_key]["ns"]
-        print(f"| {name} | {c:.0f} ns | {py[key]:.0f} ns | {py[key] - c:.0f} ns | {py[key] / c:.2f} |")
-    print(f"| (empty Python loop, per case) | | {py['loop']:.0f} ns | | |")
-    for name, key in [("visible, 10 occluders (visibility<Filtered,3>)", "visible_ns"),
-                      ("visible, 10 occluders (the op, JSON in C++)", "visible_op_ns")]:
-        c = cpp[key]
-        print(f"| {name} | {c / 1e3:.1f} µs | {py['visible'] / 1e3:.1f} µs | {(py['visible'] - c) / 1e3:.1f} µs "
-              f"| {py['visible'] / c:.3f} |")
+    print(f"{count} rounds of {RUNS} runs each")
+    print_table(rounds)
 
 
 if __name__ == "__main__":

@@ -3,6 +3,10 @@
 // than releasing and retaking the lock would; the batches release it.
 #include <pybind11/numpy.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
 #include "nvis/geometry/flat.hpp"
 #include "nvis/geometry/stabs.hpp"
 #include "nvis/instances.hpp"
@@ -17,11 +21,15 @@ namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-void check_distinct(const double* p, const double* q, std::size_t n, const std::string& where) {
+// `where` prefixes the message, which is built only when the check fails:
+// a batch checks every case, and formatting "case i: " for each cost about
+// as much as side itself.
+template <class Where>
+void check_distinct(const double* p, const double* q, std::size_t n, Where&& where) {
   for (std::size_t j = 0; j < n; ++j)
     if (p[j] != q[j]) return;
   throw Error("line.distinct_points",
-              where + "the line's two points coincide; a line needs two distinct points");
+              where() + "the line's two points coincide; a line needs two distinct points");
 }
 
 template <std::size_t n>
@@ -41,7 +49,7 @@ int side_at(const double* line, const double* flat) {
 
 PointRows read_line(py::handle line) {
   PointRows l = read_rows(line, {"line", "line.two_points", 2, 0});
-  check_distinct(l.xs.data(), l.xs.data() + l.n, l.n, "");
+  check_distinct(l.xs.data(), l.xs.data() + l.n, l.n, [] { return std::string(); });
   return l;
 }
 
@@ -79,6 +87,21 @@ struct Batch {
   std::size_t m = 0, rows = 0, n = 0, stride = 0;
 };
 
+// The index of the first NaN or infinity, or count. The whole array is
+// checked first by integer operations that vectorize (a loop that exits
+// early, or that compares doubles, ran one number at a time and took a
+// tenth of side_many's time): a double is not finite iff its 11 exponent
+// bits are all ones, iff adding one to that field carries into bit 63.
+std::size_t first_not_finite(const double* x, std::size_t count) {
+  constexpr std::uint64_t exponent = 0x7ffULL << 52, one = 1ULL << 52;
+  std::uint64_t carry = 0;
+  for (std::size_t k = 0; k < count; ++k) carry |= (std::bit_cast<std::uint64_t>(x[k]) & exponent) + one;
+  if (!(carry >> 63)) return count;
+  std::size_t k = 0;
+  while (std::isfinite(x[k])) ++k;
+  return k;
+}
+
 Batch read_batch(py::handle obj, const char* what, const char* rule, bool broadcast) {
   Batch b{Array::ensure(obj)};
   if (!b.a) {
@@ -97,11 +120,10 @@ Batch read_batch(py::handle obj, const char* what, const char* rule, bool broadc
   if (b.n < 2 || b.n > 5)
     throw Error("point.dimension", std::string(what) + " has points of " + std::to_string(b.n) +
                                        " coordinates; nvis works in dimensions 2 to 5");
-  const double* x = b.a.data();
-  for (std::size_t k = 0; k < b.m * b.rows * b.n; ++k)
-    if (!std::isfinite(x[k]))
-      throw Error("number.range", std::string(what) + " case " + std::to_string(k / (b.rows * b.n)) +
-                                      " has a coordinate that is not a finite double");
+  const std::size_t count = b.m * b.rows * b.n, bad = first_not_finite(b.a.data(), count);
+  if (bad < count)
+    throw Error("number.range", std::string(what) + " case " + std::to_string(bad / (b.rows * b.n)) +
+                                    " has a coordinate that is not a finite double");
   return b;
 }
 
@@ -110,7 +132,7 @@ Batch read_lines(py::handle lines) {
   if (l.rows != 2) throw Error("line.two_points", "lines must have shape (m, 2, n)");
   for (std::size_t i = 0; i < l.m; ++i)
     check_distinct(l.a.data() + i * l.stride, l.a.data() + i * l.stride + l.n, l.n,
-                   "case " + std::to_string(i) + ": ");
+                   [i] { return "case " + std::to_string(i) + ": "; });
   return l;
 }
 
@@ -142,23 +164,36 @@ py::array_t<std::int8_t> side_many_py(py::handle lines, py::handle flats, std::s
 }
 
 template <std::size_t n>
+Point<n> batch_point(const Batch& b, std::size_t i, std::size_t r) {
+  const double* x = b.a.data() + i * b.stride + r * n;
+  Point<n> p;
+  for (std::size_t j = 0; j < n; ++j) p[j] = x[j];
+  return p;
+}
+
+template <std::size_t n>
 std::vector<Point<n>> case_points(const Batch& b, std::size_t i) {
   std::vector<Point<n>> v(b.rows);
-  const double* x = b.a.data() + i * b.stride;
-  for (std::size_t r = 0; r < b.rows; ++r)
-    for (std::size_t j = 0; j < n; ++j) v[r][j] = x[r * n + j];
+  for (std::size_t r = 0; r < b.rows; ++r) v[r] = batch_point<n>(b, i, r);
   return v;
 }
 
+template <class K, std::size_t n>
+std::int8_t stab_case(const Batch& l, std::size_t i, const Face<n>& face) {
+  return static_cast<std::int8_t>(stabs<K, n>(batch_point<n>(l, i, 0), batch_point<n>(l, i, 1), face));
+}
+
+// The line's points are read in place and a shared face is used in place:
+// copying the face (two vectors) and the line's points (one) for every case
+// were heap allocations that cost more than stabs against a small face.
 template <class K, std::size_t n>
 void stabs_loop(const Batch& l, const Batch& f, std::int8_t* o) {
   std::optional<Face<n>> shared;
   if (f.stride == 0) shared = make_face<K, n>(case_points<n>(f, 0));
   for (std::size_t i = 0; i < l.m; ++i) {
-    const auto pq = case_points<n>(l, i);
     try {
-      const Face<n> face = shared ? *shared : make_face<K, n>(case_points<n>(f, i));
-      o[i] = static_cast<std::int8_t>(stabs<K, n>(pq[0], pq[1], face));
+      o[i] = shared ? stab_case<K, n>(l, i, *shared)
+                    : stab_case<K, n>(l, i, make_face<K, n>(case_points<n>(f, i)));
     } catch (const Error& e) {
       throw Error(e.rule(), "case " + std::to_string(i) + ": " + e.what());
     }
