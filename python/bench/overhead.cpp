@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <vector>
 
 #include "nvis/geometry/flat.hpp"
@@ -38,8 +39,22 @@ nvis::HPoint<3> hpoint(const json& p) {
 
 // The loops take their inputs prebuilt (homogeneous points, faces), so they
 // time the predicate alone: the Python batches also read and check arrays.
-// Each returns the median and the sum of the answers of one pass, which
-// overhead.py compares with its own (same inputs, same kernel).
+// answer(i) is case i's answer; the timed loop sums them (so they are
+// computed), and one more pass lists them for overhead.py to compare with
+// its own (same inputs, same kernel).
+template <class F>
+json time_cases(std::size_t m, int runs, int repeat, F&& answer) {
+  long sum = 0;
+  const double ns = median_ns(runs, m * repeat, [&] {
+    for (int k = 0; k < repeat; ++k)
+      for (std::size_t i = 0; i < m; ++i) sum += answer(i);
+  });
+  std::vector<int> answers(m);
+  for (std::size_t i = 0; i < m; ++i) answers[i] = answer(i);
+  std::cerr << "checksum " << sum << "\n";
+  return {{"ns", ns}, {"answers", answers}};
+}
+
 json time_side(const json& cases, int runs, int repeat) {
   std::vector<std::array<nvis::HPoint<3>, 2>> lines;
   std::vector<nvis::Flat<3>> flats;
@@ -47,45 +62,37 @@ json time_side(const json& cases, int runs, int repeat) {
     lines.push_back({hpoint(c["line"][0]), hpoint(c["line"][1])});
     flats.push_back({{hpoint(c["flat"][0]), hpoint(c["flat"][1])}});
   }
-  long sum = 0;
-  const double ns = median_ns(runs, lines.size() * repeat, [&] {
-    for (int k = 0; k < repeat; ++k)
-      for (std::size_t i = 0; i < lines.size(); ++i)
-        sum += nvis::to_int(nvis::side<nvis::Filtered, 3>(lines[i][0], lines[i][1], flats[i]));
+  return time_cases(lines.size(), runs, repeat, [&](std::size_t i) {
+    return nvis::to_int(nvis::side<nvis::Filtered, 3>(lines[i][0], lines[i][1], flats[i]));
   });
-  return {{"ns", ns}, {"sum", sum / (runs * repeat)}};
 }
 
 std::vector<nvis::Point<3>> points(const json& face) {
   return face.get<std::vector<nvis::Point<3>>>();
 }
 
+using Lines = std::vector<std::array<nvis::Point<3>, 2>>;
+
 // stabs of every line against one face, built once.
 json time_stabs_shared(const json& lines, const json& face, int runs, int repeat) {
-  const auto ls = lines.get<std::vector<std::array<nvis::Point<3>, 2>>>();
+  const auto ls = lines.get<Lines>();
   const auto f = nvis::make_face<nvis::Filtered, 3>(points(face));
-  long sum = 0;
-  const double ns = median_ns(runs, ls.size() * repeat, [&] {
-    for (int k = 0; k < repeat; ++k)
-      for (const auto& l : ls) sum += static_cast<int>(nvis::stabs<nvis::Filtered, 3>(l[0], l[1], f));
+  return time_cases(ls.size(), runs, repeat, [&](std::size_t i) {
+    return static_cast<int>(nvis::stabs<nvis::Filtered, 3>(ls[i][0], ls[i][1], f));
   });
-  return {{"ns", ns}, {"sum", sum / (runs * repeat)}};
 }
 
 // stabs of line i against face i: each face is built in the loop, as a
 // caller holding points must.
 json time_stabs_each(const json& lines, const json& faces, int runs, int repeat) {
-  const auto ls = lines.get<std::vector<std::array<nvis::Point<3>, 2>>>();
+  const auto ls = lines.get<Lines>();
   std::vector<std::vector<nvis::Point<3>>> fs;
   for (const auto& f : faces) fs.push_back(points(f));
-  long sum = 0;
-  const double ns = median_ns(runs, ls.size() * repeat, [&] {
-    for (int k = 0; k < repeat; ++k)
-      for (std::size_t i = 0; i < ls.size(); ++i)
-        sum += static_cast<int>(
-            nvis::stabs<nvis::Filtered, 3>(ls[i][0], ls[i][1], nvis::make_face<nvis::Filtered, 3>(fs[i])));
+  if (fs.size() != ls.size()) throw std::runtime_error("stabs: as many faces as lines expected");
+  return time_cases(ls.size(), runs, repeat, [&](std::size_t i) {
+    return static_cast<int>(
+        nvis::stabs<nvis::Filtered, 3>(ls[i][0], ls[i][1], nvis::make_face<nvis::Filtered, 3>(fs[i])));
   });
-  return {{"ns", ns}, {"sum", sum / (runs * repeat)}};
 }
 
 json time_visible(const json& scene, int runs) {

@@ -163,11 +163,10 @@ def main():
         f.flush()
         # The same inputs and kernel on both sides: the answers must agree.
         cpp = cpp_times(sys.argv[1], f.name)
-        sums = {"side": int(nvis.side_many(lines, flats).sum()),
-                "stabs_shared": int(nvis.stabs_many(stabs[0], stabs[1]).sum()),
-                "stabs_each": int(nvis.stabs_many(stabs[0], stabs[2]).sum())}
-        for key, total in sums.items():
-            assert cpp[key]["sum"] == total, (key, cpp[key]["sum"], total)
+        answers = {"side": nvis.side_many(lines, flats), "stabs_shared": nvis.stabs_many(stabs[0], stabs[1]),
+                   "stabs_each": nvis.stabs_many(stabs[0], stabs[2])}
+        for key, got in answers.items():
+            assert cpp[key]["answers"] == got.tolist(), key
         rounds = [(cpp_times(sys.argv[1], f.name), python_times(lines, flats, stabs, scene)) for _ in range(count)]
     print(f"visibility of the scene: {nvis.visible(a=scene[0], b=scene[1], occluders=scene[2]).visibility}")
     print(f"{count} rounds of {RUNS} runs each")
