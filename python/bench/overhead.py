@@ -7,7 +7,9 @@ C++ loops and the same calls from Python back to back, ROUNDS times, and
 prints a Markdown table of medians over the rounds with the range of the
 rounds' ratios:
 
-    python3 python/bench/overhead.py BUILD/python/nvis_py_overhead [ROUNDS]
+    python3 python/bench/overhead.py BUILD/python/nvis_py_overhead [ROUNDS [CASES]]
+
+CASES (default 500) is the batch size; each run times 10,000 cases.
 """
 import json
 import statistics
@@ -21,7 +23,8 @@ import numpy as np
 import nvis
 
 RUNS = 21
-REPEAT = 20
+CASES = 500
+REPEAT = 20  # batches a run: 10,000 cases a run (set again by main)
 # The machine is shared: C++ and Python are timed back to back in each
 # round, and the rounds' ratios are reported, not one pair of medians.
 ROUNDS = 7
@@ -148,13 +151,16 @@ def print_table(rounds):
 
 
 def main():
-    if len(sys.argv) not in (2, 3):
+    global REPEAT
+    if len(sys.argv) not in (2, 3, 4):
         raise SystemExit(__doc__)
-    count = int(sys.argv[2]) if len(sys.argv) == 3 else ROUNDS
+    count = int(sys.argv[2]) if len(sys.argv) >= 3 else ROUNDS
+    cases = int(sys.argv[3]) if len(sys.argv) == 4 else CASES
+    REPEAT = max(1, 10000 // cases)
     rng = np.random.default_rng(7)
-    lines, flats = side_inputs(rng)
+    lines, flats = side_inputs(rng, cases)
     scene = visible_scene(rng)
-    stabs = stabs_inputs(rng)
+    stabs = stabs_inputs(rng, cases)
     with tempfile.NamedTemporaryFile("w", suffix=".json") as f:
         json.dump({"runs": RUNS, "repeat": REPEAT,
                    "side": [{"line": l.tolist(), "flat": fl.tolist()} for l, fl in zip(lines, flats)],
@@ -169,7 +175,7 @@ def main():
             assert cpp[key]["answers"] == got.tolist(), key
         rounds = [(cpp_times(sys.argv[1], f.name), python_times(lines, flats, stabs, scene)) for _ in range(count)]
     print(f"visibility of the scene: {nvis.visible(a=scene[0], b=scene[1], occluders=scene[2]).visibility}")
-    print(f"{count} rounds of {RUNS} runs each")
+    print(f"{count} rounds of {RUNS} runs each, {cases} cases a batch, {REPEAT} batches a run")
     print_table(rounds)
 
 
