@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import nvis
+import reference as ref
 
 TRI = [[0, 0, 0], [2, 0, 0], [0, 2, 0]]
 LINE = [[0.2, 0.2, -1], [0.2, 0.2, 1]]
@@ -88,6 +89,31 @@ def test_batch_rules():
     assert rule_of(nvis.side_many, lines=np.zeros((3, 2, 6)), flats=np.ones((3, 5, 6))) == "point.dimension"
     assert rule_of(nvis.stabs_many, lines=lines, faces=np.zeros((3, 3))) == "face.too_few_points"
     assert "case 0" in str(pytest.raises(nvis.Error, nvis.stabs_many, lines, np.zeros((3, 3, 3))).value)
+
+
+# The batches find a NaN or an infinity by the bits of the exponent: each
+# non-finite value is refused with its case, and the extreme finite ones
+# (the largest double, the smallest subnormal, -0.0) are accepted.
+@pytest.mark.parametrize("value", [np.inf, -np.inf, np.nan, -np.nan])
+@pytest.mark.parametrize("where", [(0, 0, 0), (2, 1, 2), (6, 0, 1)])
+def test_batch_not_finite_found_with_its_case(value, where):
+    lines = np.zeros((7, 2, 3))
+    lines[:, 1, 0] = 1
+    lines[where] = value
+    err = pytest.raises(nvis.Error, nvis.side_many, lines, np.ones((2, 3))).value
+    assert err.rule == "number.range" and f"case {where[0]} " in str(err)
+    err = pytest.raises(nvis.Error, nvis.stabs_many, np.zeros((7, 2, 3)) + [[0, 0, -1], [0, 0, 1]], lines).value
+    assert err.rule == "number.range" and f"case {where[0]} " in str(err)
+
+
+@pytest.mark.parametrize("value", [np.finfo(float).max, -np.finfo(float).max, 5e-324, -0.0])
+def test_batch_extreme_finite_accepted(value):
+    lines = np.zeros((3, 2, 3))
+    lines[:, 1, 0] = 1
+    lines[1, 0, 2] = value
+    flat = np.array([[0.0, 1, 1], [0, 2, 1]])
+    want = [ref.side(l.tolist(), flat.tolist()) for l in lines]
+    assert nvis.side_many(lines, flat, kernel="exact").tolist() == want
 
 
 def test_threads_agree_with_one_thread():
