@@ -48,7 +48,8 @@ std::pair<std::optional<VisibilityAnswer<n>>, std::string> full_answer(const Sce
 
 // One scene: Filtered and Exact pre-passes agree exactly; an answer is
 // `partial` for the full BSP (kernel K) and its witnesses are judged; the
-// lazy query gives the pre-pass's answer, or else the BSP's. The BSP may
+// lazy query gives the pre-pass's answer, with judged witnesses, or else
+// the BSP's. The BSP may
 // fail with visibility.undecided where the pre-pass proves `partial`, or
 // where the lazy query's depth-first build finds witnesses.
 template <class K, std::size_t n>
@@ -83,10 +84,14 @@ void check_scene(const Scene<n>& sc, Tally& t) {
   if (f->partial()) {
     ++t.answered;
     if (full) CHECK(full->visibility == Visibility::Partial);
+    // The query from scratch proves it too, by the early step's candidates
+    // (test_visibility_early.cpp) or these: its witnesses are judged.
     REQUIRE(lazy);
     CHECK(lazy->visibility == Visibility::Partial);
-    CHECK(same<n>(lazy->visible, f->visible));
-    CHECK(same<n>(lazy->occluded, f->occluded));
+    REQUIRE(lazy->visible);
+    REQUIRE(lazy->occluded);
+    CHECK(judge_line<n>(*lazy->visible, sc) == 0);
+    CHECK(judge_line<n>(*lazy->occluded, sc) == 1);
     return;
   }
   // The lazy query knows at least what the tree's decision does (the
