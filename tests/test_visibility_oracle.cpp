@@ -15,9 +15,9 @@
 // Scenes: the fuzz harness's visibility scenes (fuzz/nvis_fuzz/
 // gen_scenes.hpp: shared points, touching, coplanar, overlapping and
 // between-the-faces occluders on dyadic frames of scales up to 2^+-1000),
-// and testing/'s generators: slab faces and boxes (visibility_scenes.hpp)
-// with slabs, walls and boxes between, random simplices (inputs.hpp) with
-// occluders spanned by points between them, and for n = 3 the hidden walls
+// and testing/'s generators (random_scenes.hpp): slab faces and boxes with
+// slabs, walls and boxes between, random simplices with occluders spanned
+// by points between them, and for n = 3 the hidden walls
 // of walls.hpp. Filtered's query from scratch at every n, its tree's
 // decision for n <= 3, Exact's query for n = 2. Scenes (fuzz + testing/):
 // n = 2, 50 + 20 fast and 950 + 400 [slow]; n = 3, 10 + 5 fast, 290 + 100
@@ -38,6 +38,7 @@
 #include "nvis/instances.hpp"
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/testing/inputs.hpp"
+#include "nvis/testing/random_scenes.hpp"
 #include "nvis/testing/segment_oracle.hpp"
 #include "nvis/testing/visibility_scenes.hpp"
 #include "nvis/testing/walls.hpp"
@@ -235,60 +236,9 @@ Scene<n> fuzz_scene(std::uint64_t index) {
   return s;
 }
 
-double dyadic(std::mt19937_64& rng, int lo, int hi, int bits) {
-  return std::ldexp(static_cast<double>(nvis::gen::uniform_int(rng, lo, hi)), -bits);
-}
-
-// A slab (parallel to A and B), a wall (a box with one fixed coordinate
-// other than the last) or a small box face, at dyadic positions between
-// the faces, sometimes reaching past the shaft. Slabs only for n >= 4,
-// whose boxes have 2^(n-1) corners.
 template <std::size_t n>
-Pts<n> slab_occluder(std::mt19937_64& rng) {
-  const double lo = dyadic(rng, -8, 8, 3), hi = lo + dyadic(rng, 1, 16, 3), h = dyadic(rng, 1, 15, 4);
-  switch (n <= 3 ? nvis::gen::uniform_int(rng, 0, 2) : 0) {
-    case 0:
-      return vis_test::shifted<n>(vis_test::slab_face<n>(lo, hi, h), 0, dyadic(rng, -4, 4, 2));
-    case 1: {
-      std::array<double, n> a, b;
-      for (std::size_t i = 0; i < n; ++i) a[i] = lo, b[i] = hi;
-      a[n - 1] = dyadic(rng, 1, 7, 3), b[n - 1] = a[n - 1] + dyadic(rng, 1, 8, 4);
-      a[0] = b[0] = dyadic(rng, 0, 8, 3);
-      return vis_test::box<n>(a, b);
-    }
-    default: {
-      std::array<double, n> a, b;
-      for (std::size_t i = 0; i + 1 < n; ++i)
-        a[i] = dyadic(rng, -2, 8, 3), b[i] = a[i] + dyadic(rng, 1, 8, 3);
-      a[n - 1] = b[n - 1] = h;
-      return vis_test::box<n>(a, b);
-    }
-  }
-}
-
-template <std::size_t n>
-Scene<n> slab_scene(std::mt19937_64& rng) {
-  Scene<n> s{vis_test::slab_face<n>(0, 1, 0), vis_test::slab_face<n>(0, 1, 1), {}};
-  const auto m = nvis::gen::uniform_int(rng, 1, n <= 3 ? 3 : 2);
-  for (std::int64_t i = 0; i < m; ++i) s.occ.push_back(slab_occluder<n>(rng));
-  return s;
-}
-
-// Random simplices A and B = A's draw moved up by 2 (inputs.hpp), and
-// occluders spanned by convex combinations of their points.
-template <std::size_t n>
-Scene<n> simplex_scene(std::mt19937_64& rng) {
-  Scene<n> s{nvis::gen::random_simplex<n>(rng), nvis::gen::random_simplex<n>(rng), {}};
-  for (auto& p : s.b) p[n - 1] += 2;
-  Pts<n> both = s.a;
-  both.insert(both.end(), s.b.begin(), s.b.end());
-  const auto m = nvis::gen::uniform_int(rng, 1, n <= 3 ? 3 : 1);
-  for (std::int64_t i = 0; i < m; ++i) {
-    Pts<n> o;
-    for (std::size_t k = 0; k < n; ++k) o.push_back(nvis::gen::combination<n>(rng, both, false));
-    s.occ.push_back(o);
-  }
-  return s;
+Scene<n> scene_of(nvis::gen::PointScene<n> p) {
+  return Scene<n>{std::move(p.a), std::move(p.b), std::move(p.occ)};
 }
 
 // Fuzz scenes first .. last - 1 (each its own seed, so a range is the same
@@ -313,11 +263,11 @@ void run_testing_scenes(std::size_t stream, std::size_t slabs, std::size_t simpl
   Tally t;
   for (std::size_t i = 0; i < slabs; ++i) {
     INFO("slab scene " << i << " (n = " << n << ", stream " << stream << ")");
-    check_scene<n>(slab_scene<n>(rng), kSamples<n>, rng, t);
+    check_scene<n>(scene_of<n>(nvis::gen::slab_scene<n>(rng)), kSamples<n>, rng, t);
   }
   for (std::size_t i = 0; i < simplices; ++i) {
     INFO("simplex scene " << i << " (n = " << n << ", stream " << stream << ")");
-    check_scene<n>(simplex_scene<n>(rng), kSamples<n>, rng, t);
+    check_scene<n>(scene_of<n>(nvis::gen::simplex_scene<n>(rng)), kSamples<n>, rng, t);
   }
   print("testing/ scenes", n, t);
   REQUIRE(t.decided > 0);

@@ -41,13 +41,17 @@ std::vector<std::vector<Point<n>>> occluder_points(const SceneInput<n>& in) {
 }
 
 // f(out) fills an outcome; an error leaves its rule, and an exception that
-// is no nvis::Error is recorded as "unexpected: ..." (a failure).
+// is no nvis::Error is recorded as "unexpected: ..." (a failure). A passed
+// limit (limit.exceeded, from a budget the driver set on the scene) is no
+// outcome of this kernel: it ends the whole scene (visibility_case.hpp),
+// since the kernels' other runs would be compared with a cut-off one.
 template <class K, std::size_t n, class F>
 VisOutcome<K, n> outcome_of(F&& f) {
   VisOutcome<K, n> out;
   try {
     f(out);
   } catch (const Error& e) {
+    if (e.rule() == "limit.exceeded") throw;
     out.rule = e.rule();
   } catch (const std::exception& e) {
     out.rule = std::string("unexpected: ") + e.what();
@@ -251,27 +255,21 @@ void check_lazy_query(Report& rep, const SceneInput<n>& in, const VisOutcome<Exa
     rep.fail(check, "the lazy query lacks a witness the tree has on " + desc);
 }
 
+// What a scene's tree ended in, for the outcome table and the oracle.
 template <std::size_t n>
-void check_visibility(Source& src, Report& rep, const Pool<n>& pool) {
-  const SceneInput<n> in = random_scene<n>(src, pool);
-  BuildOptions o;
-  o.cull = !src.chance(4);
-  o.skip_uncut = !src.chance(4);
-  o.prune = !src.chance(4);
-  const std::string check = named<n>("visibility"), desc = describe_scene<n>(in, o);
-  rep.ran(check);
-  rep.trace_input(check, desc);
-  const auto e = run_visibility<Exact, n>(in, o);
-  const auto f = run_visibility<Filtered, n>(in, o);
-  if (e.s.has_value() != f.s.has_value() || (e.s && !same_tree(*e.s, *f.s)))
-    rep.fail(check, "BSP trees differ on " + desc);
-  if (e.rule != f.rule || e.rule.starts_with("unexpected"))
-    return rep.fail(check, "outcomes differ (exact " + outcome_name<n>(e.rule, e.answer) + ", filtered " +
-                               outcome_name<n>(f.rule, f.answer) + ") on " + desc);
-  check_double_visibility<n>(rep, in, o, e);
-  check_sampled<n>(rep, in, e, desc);
-  check_lazy_query<n>(rep, in, e, desc);
-  if (!e.answer) return rep.ran(check + "/" + e.rule);
+struct SceneRun {
+  VisOutcome<Exact, n> exact;
+  VisOutcome<Filtered, n> filtered;
+  std::string outcome() const { return outcome_name<n>(exact.rule, exact.answer); }
+};
+
+// The decided answer: Filtered's is Exact's, both kernels' witnesses are
+// judged, and the answer does not depend on the build options.
+template <std::size_t n>
+void check_answer(Report& rep, const SceneInput<n>& in, BuildOptions o, const SceneRun<n>& run,
+                  const std::string& desc) {
+  const std::string check = named<n>("visibility");
+  const auto &e = run.exact, &f = run.filtered;
   rep.ran(check + "/" + std::string(to_string(e.answer->visibility)));
   if (f.answer->visibility != e.answer->visibility)
     rep.fail(check, "answers differ (exact " + outcome_name<n>(e.rule, e.answer) + ", filtered " +
@@ -288,6 +286,42 @@ void check_visibility(Source& src, Report& rep, const Pool<n>& pool) {
   if (plain.rule != e.rule || plain.answer->visibility != e.answer->visibility)
     rep.fail(check, "the answer depends on the build options (" + outcome_name<n>(plain.rule, plain.answer) +
                         " with all on) on " + desc);
+}
+
+// The build options of a scene: each of culling, skipping uncut cells and
+// pruning off one time in four.
+inline BuildOptions random_options(Source& src) {
+  BuildOptions o;
+  o.cull = !src.chance(4);
+  o.skip_uncut = !src.chance(4);
+  o.prune = !src.chance(4);
+  return o;
+}
+
+// Every check of one scene, Exact's outcome judging the others.
+template <std::size_t n>
+SceneRun<n> check_scene(Report& rep, const SceneInput<n>& in, BuildOptions o) {
+  const std::string check = named<n>("visibility"), desc = describe_scene<n>(in, o);
+  rep.ran(check);
+  rep.trace_input(check, desc);
+  SceneRun<n> run{run_visibility<Exact, n>(in, o), run_visibility<Filtered, n>(in, o)};
+  const auto &e = run.exact, &f = run.filtered;
+  if (e.s.has_value() != f.s.has_value() || (e.s && !same_tree(*e.s, *f.s)))
+    rep.fail(check, "BSP trees differ on " + desc);
+  if (e.rule != f.rule || e.rule.starts_with("unexpected")) {
+    rep.fail(check, "outcomes differ (exact " + outcome_name<n>(e.rule, e.answer) + ", filtered " +
+                        outcome_name<n>(f.rule, f.answer) + ") on " + desc);
+    return run;
+  }
+  check_double_visibility<n>(rep, in, o, e);
+  check_sampled<n>(rep, in, e, desc);
+  check_lazy_query<n>(rep, in, e, desc);
+  if (!e.answer) {
+    rep.ran(check + "/" + e.rule);
+    return run;
+  }
+  check_answer<n>(rep, in, o, run, desc);
+  return run;
 }
 
 }  // namespace nvis::fuzz

@@ -9,7 +9,7 @@
 #include "nvis_fuzz/check_split.hpp"
 #include "nvis_fuzz/check_stabs.hpp"
 #include "nvis_fuzz/check_vec_ops.hpp"
-#include "nvis_fuzz/check_visibility.hpp"
+#include "nvis_fuzz/visibility_case.hpp"
 
 namespace nvis::fuzz {
 
@@ -51,7 +51,7 @@ void check_polytopes(Source& src, Report& rep, const Pool<n>& pool, bool with_do
 inline constexpr unsigned kAllFamilies = kCertified | kDoublePolytopes | kVisibility;
 
 template <std::size_t n, unsigned Compiled>
-void run_case(Source& src, Report& rep, unsigned families) {
+void run_case(Source& src, Report& rep, unsigned families, const SceneSettings& vis) {
   families &= Compiled;
   const Pool<n> pool = random_pool<n>(src);
   if constexpr ((Compiled & kPredicates) != 0)
@@ -76,20 +76,20 @@ void run_case(Source& src, Report& rep, unsigned families) {
     if (families & (kPolytopes | kDoublePolytopes))
       check_polytopes<n>(src, rep, pool, families & kDoublePolytopes);
   if constexpr ((Compiled & kVisibility) != 0)
-    if (families & kVisibility) check_visibility<n>(src, rep, pool);
+    if (families & kVisibility) check_visibility<n>(src, rep, pool, vis);
 }
 
 template <unsigned Compiled = kAllFamilies>
-void run_case(std::size_t n, Source& src, Report& rep, unsigned families) {
+void run_case(std::size_t n, Source& src, Report& rep, unsigned families, const SceneSettings& vis = {}) {
   switch (n) {
     case 2:
-      return run_case<2, Compiled>(src, rep, families);
+      return run_case<2, Compiled>(src, rep, families, vis);
     case 3:
-      return run_case<3, Compiled>(src, rep, families);
+      return run_case<3, Compiled>(src, rep, families, vis);
     case 4:
-      return run_case<4, Compiled>(src, rep, families);
+      return run_case<4, Compiled>(src, rep, families, vis);
     default:
-      return run_case<5, Compiled>(src, rep, families);
+      return run_case<5, Compiled>(src, rep, families, vis);
   }
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 // What a fuzz run saw: how often each check ran, how often Double disagreed
-// with Exact (by kind; a statistic, never a failure), and the failures, each
-// a check name and a description of the input that a person can replay.
+// with Exact (by kind; a statistic, never a failure), the failures, each a
+// check name and a description of the input that a person can replay, and
+// the outcomes of the visibility scenes (scene_outcomes.hpp).
 #include <cstdint>
 #include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "nvis_fuzz/scene_outcomes.hpp"
 
 namespace nvis::fuzz {
 
@@ -38,10 +41,13 @@ class Report {
   const std::vector<Failure>& failures() const { return failures_; }
   const std::map<std::string, std::uint64_t>& checks() const { return checks_; }
   const std::map<std::string, std::uint64_t>& double_disagreements() const { return double_; }
+  OutcomeTable& outcomes() { return outcomes_; }
+  const OutcomeTable& outcomes() const { return outcomes_; }
 
  private:
   std::map<std::string, std::uint64_t> checks_, double_;
   std::vector<Failure> failures_;
+  OutcomeTable outcomes_;
   bool abort_on_failure_ = false, trace_ = false;
 };
 
