@@ -54,8 +54,9 @@ foreach(src IN LISTS NVIS_TEST_SOURCES)
   if(name STREQUAL "test_ppl_oracle")
     target_link_libraries(${name} PRIVATE ppl gmpxx gmp)
   endif()
-  # The visibility oracle runs the fuzz harness's scene generators.
-  if(name STREQUAL "test_visibility_oracle")
+  # The visibility oracle runs the fuzz harness's scene generators; the
+  # fuzz report's test, its scene checks.
+  if(name MATCHES "^test_(visibility_oracle|fuzz_report)$")
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
