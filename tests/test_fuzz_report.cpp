@@ -51,7 +51,8 @@ Decided decided_slab_scene() {
   for (std::uint64_t seed = 1;; ++seed) {
     fz::Source src(seed);
     Decided d{fz::testing_scene<2>(Generator::Slabs, src), {}, ""};
-    d.run = {fz::run_visibility<nvis::Exact, 2>(d.in, {}), fz::run_visibility<nvis::Filtered, 2>(d.in, {})};
+    d.run = {fz::run_visibility<nvis::Exact, 2>(d.in, {}), fz::run_visibility<nvis::Filtered, 2>(d.in, {}),
+             ""};
     if (!d.run.exact.answer || !d.run.exact.answer->occluded || !d.run.exact.answer->visible) continue;
     d.sweep = nvis::oracle::sweep_visibility(*fz::rat_scene<2>(d.in)).visibility;
     return d;

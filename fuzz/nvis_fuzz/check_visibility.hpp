@@ -231,28 +231,37 @@ void check_sampled(Report& rep, const SceneInput<n>& in, const VisOutcome<Exact,
 // tree's answer, in Filtered and Exact alike, where the tree decides; its
 // witnesses may come from other leaves than the tree's, so they are judged.
 // It knows at least what the tree does, so it fails only where that fails.
+// Returns Exact's outcome ("" when the tree failed), what `nvis query`
+// `visible` answers.
 template <std::size_t n>
-void check_lazy_query(Report& rep, const SceneInput<n>& in, const VisOutcome<Exact, n>& e,
-                      const std::string& desc) {
-  if (!e.s) return;
+std::string check_lazy_query(Report& rep, const SceneInput<n>& in, const VisOutcome<Exact, n>& e,
+                             const std::string& desc) {
+  if (!e.s) return "";
   const std::string check = named<n>("visibility/lazy");
   rep.ran(check);
   const auto le = run_lazy_query<Exact, n>(in);
   const auto lf = run_lazy_query<Filtered, n>(in);
-  if (le.rule != lf.rule || (le.answer && lf.answer->visibility != le.answer->visibility))
-    return rep.fail(check, "Filtered and Exact lazy queries differ on " + desc);
+  const std::string outcome = outcome_name<n>(le.rule, le.answer);
+  if (le.rule != lf.rule || (le.answer && lf.answer->visibility != le.answer->visibility)) {
+    rep.fail(check, "Filtered and Exact lazy queries differ on " + desc);
+    return outcome;
+  }
   if (!le.answer) {
     if (le.rule != e.rule)
       rep.fail(check, "the lazy query fails (" + le.rule + ") where the tree does not on " + desc);
-    return;
+    return outcome;
   }
-  if (!e.answer) return rep.ran(check + "/settled_undecided");
+  if (!e.answer) {
+    rep.ran(check + "/settled_undecided");
+    return outcome;
+  }
   if (le.answer->visibility != e.answer->visibility)
     rep.fail(check, "the lazy query answers " + std::string(to_string(le.answer->visibility)) +
                         ", the tree " + std::string(to_string(e.answer->visibility)) + " on " + desc);
   if (!witnesses_hold(le, e) || !witnesses_hold(lf, e)) rep.fail(check, "a lazy witness is wrong on " + desc);
   if ((e.answer->visible && !le.answer->visible) || (e.answer->occluded && !le.answer->occluded))
     rep.fail(check, "the lazy query lacks a witness the tree has on " + desc);
+  return outcome;
 }
 
 // What a scene's tree ended in, for the outcome table and the oracle.
@@ -260,6 +269,7 @@ template <std::size_t n>
 struct SceneRun {
   VisOutcome<Exact, n> exact;
   VisOutcome<Filtered, n> filtered;
+  std::string lazy;  // the from-scratch query's outcome ("" when not run)
   std::string outcome() const { return outcome_name<n>(exact.rule, exact.answer); }
 };
 
@@ -304,7 +314,7 @@ SceneRun<n> check_scene(Report& rep, const SceneInput<n>& in, BuildOptions o) {
   const std::string check = named<n>("visibility"), desc = describe_scene<n>(in, o);
   rep.ran(check);
   rep.trace_input(check, desc);
-  SceneRun<n> run{run_visibility<Exact, n>(in, o), run_visibility<Filtered, n>(in, o)};
+  SceneRun<n> run{run_visibility<Exact, n>(in, o), run_visibility<Filtered, n>(in, o), ""};
   const auto &e = run.exact, &f = run.filtered;
   if (e.s.has_value() != f.s.has_value() || (e.s && !same_tree(*e.s, *f.s)))
     rep.fail(check, "BSP trees differ on " + desc);
@@ -315,7 +325,7 @@ SceneRun<n> check_scene(Report& rep, const SceneInput<n>& in, BuildOptions o) {
   }
   check_double_visibility<n>(rep, in, o, e);
   check_sampled<n>(rep, in, e, desc);
-  check_lazy_query<n>(rep, in, e, desc);
+  run.lazy = check_lazy_query<n>(rep, in, e, desc);
   if (!e.answer) {
     rep.ran(check + "/" + e.rule);
     return run;

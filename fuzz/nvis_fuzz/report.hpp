@@ -37,6 +37,9 @@ class Report {
   void trace_input(const std::string& check, const std::string& input) const {
     if (trace_) std::fprintf(stderr, "  %s on %s\n", check.c_str(), input.c_str());
   }
+  void trace_line(const std::string& line) const {
+    if (trace_) std::fprintf(stderr, "  %s\n", line.c_str());
+  }
 
   const std::vector<Failure>& failures() const { return failures_; }
   const std::map<std::string, std::uint64_t>& checks() const { return checks_; }

@@ -54,6 +54,8 @@ std::string run_scene_checks(Report& rep, Generator g, const SceneInput<n>& in, 
   if (s.cpu_seconds > 0) scope.emplace(budget.limit_cpu_seconds(s.cpu_seconds));
   try {
     const SceneRun<n> run = check_scene<n>(rep, in, o);
+    if (!run.lazy.empty() && run.lazy != run.outcome())
+      rep.outcomes().note(n, name(g), run.outcome() + ", from scratch " + run.lazy);
     if (s.oracle) {
       std::mt19937_64 rng(src.below(std::numeric_limits<std::uint64_t>::max()));
       check_oracle<n>(rep, in, run, name(g), s.segments ? s.segments : kOracleSegments<n>, rng, desc);
@@ -81,6 +83,7 @@ void visibility_scene(Report& rep, Generator g, const SceneInput<n>& in, BuildOp
   if (!bad.empty()) rep.fail(named<n>("visibility/outcome"), bad + " on " + desc);
   const std::chrono::duration<double> used = ThreadCpuClock::now() - start;
   rep.outcomes().end(n, gen, outcome, used.count(), s.case_id);
+  rep.trace_line(gen + " scene: " + outcome + " in " + std::to_string(used.count()) + " s of CPU");
   for (std::size_t i = before; i < rep.failures().size(); ++i)
     rep.outcomes().failed(n, gen, rep.failures()[i].check);
   if (rep.failures().size() > before) rep.outcomes().failed_scene(n, gen);
