@@ -24,25 +24,36 @@ add_test(NAME nvis-fuzz-smoke-2 COMMAND nvis-fuzz --seed 2 --cases 10 --dim 2 --
 add_test(NAME nvis-fuzz-smoke-3 COMMAND nvis-fuzz --seed 2 --cases 4 --dim 3 --max-seconds 30)
 set_tests_properties(nvis-fuzz-smoke-2 nvis-fuzz-smoke-3 PROPERTIES LABELS "fast" TIMEOUT 300)
 
-# The visibility family (docs/fuzzing.md), one entry per dimension. The
-# time budget is checked between scenes, so one slow scene overshoots it:
-# seed 1's first n = 4 scene takes 6.6 s of CPU (the 4 s budget stops after
-# it), and its third n = 5 scene about 100 s (bisecting undecided cells in a
-# 15-dimensional line space), so n = 5 runs its first two scenes only.
-# Release only ("slow"); the sanitizer run gets a few n = 2 scenes. n = 4
-# runs its first scene only: on an idle machine it can finish inside the
-# budget, and case 10 (a frame of 2^-637 .. 2^976) runs for minutes, which
-# timed the entry out in a clean-clone CI check.
-foreach(spec IN ITEMS "2:1000:3" "3:1000:4" "4:1:4" "5:2:10")
+# The visibility family (docs/fuzzing.md), judged by the oracle, seed 1.
+# Each entry is dimension : cases : time budget (s) : scene generators.
+# The budget is checked between cases, so one slow scene overshoots it,
+# and --scene-cpu-seconds cuts a scene that turns slow (counted as
+# limit.exceeded, not a failure) so that an entry stays bounded. n = 2, 3
+# run up to 1000 fuzz scenes and 100 cases of the slab and simplex
+# generators; n = 4 the first 10 cases of every generator (case 10 of the
+# fuzz generator, a frame of 2^-637 .. 2^976, once ran for minutes); n = 5
+# the first 6 fuzz and slab cases (case 6 of the fuzz generator takes over
+# 25 s, and a pair of random 4-simplices tens of seconds, so the simplex
+# generator is left to hand runs). Release only ("slow"); the sanitizer run
+# gets a few n = 2 scenes.
+foreach(spec IN ITEMS "2:1000:5:fuzz" "3:1000:6:fuzz" "2:100:10:slabs,simplices" "3:100:10:slabs,simplices"
+                      "4:10:60:all" "5:6:60:fuzz,slabs")
   string(REPLACE ":" ";" spec ${spec})
   list(GET spec 0 dim)
   list(GET spec 1 cases)
   list(GET spec 2 seconds)
-  add_test(NAME nvis-fuzz-visibility-${dim}
-           COMMAND nvis-fuzz --visibility only --seed 1 --cases ${cases} --dim ${dim} --max-seconds ${seconds})
-  set_tests_properties(nvis-fuzz-visibility-${dim} PROPERTIES LABELS "slow" TIMEOUT 300)
+  list(GET spec 3 scenes)
+  set(name nvis-fuzz-visibility-${dim})
+  if(NOT scenes STREQUAL "fuzz" AND dim LESS 4)
+    set(name ${name}-testing)
+  endif()
+  add_test(NAME ${name}
+           COMMAND nvis-fuzz --visibility only --scenes ${scenes} --oracle on --seed 1 --cases ${cases} --dim ${dim}
+                   --max-seconds ${seconds} --scene-cpu-seconds 20)
+  set_tests_properties(${name} PROPERTIES LABELS "slow" TIMEOUT 300)
 endforeach()
-add_test(NAME nvis-fuzz-visibility-smoke COMMAND nvis-fuzz --visibility only --seed 2 --cases 20 --dim 2 --max-seconds 10)
+add_test(NAME nvis-fuzz-visibility-smoke COMMAND nvis-fuzz --visibility only --scenes all --oracle on --seed 2 --cases 20 --dim 2
+                                          --max-seconds 10)
 set_tests_properties(nvis-fuzz-visibility-smoke PROPERTIES LABELS "fast" TIMEOUT 300)
 
 # Each libFuzzer target also builds, on demand, as <target>_replay: the same
