@@ -89,32 +89,38 @@ std::uint64_t count_if(const OutcomeRow& r, Pred p) {
   return sum;
 }
 
+// One row: the counts, then the rules behind the refusals and other
+// outcomes, the failed checks and the notes. The undecided rate is over
+// the scenes that reached a decision (answered or undecided).
+inline void print_row(std::size_t n, const std::string& gen, const OutcomeRow& r) {
+  const auto answers = count_if(r, is_answer), undecided = r.outcome("visibility.undecided");
+  const auto other = r.ended() - answers - undecided - count_if(r, is_refusal);
+  const double rate = answers + undecided ? 100.0 * double(undecided) / double(answers + undecided) : 0;
+  std::printf("  %-2zu %-10s %7llu %6llu %7llu %6llu %9llu %6.2f%% %7llu %6llu %7llu %9.1f %.2f, %llu\n", n,
+              gen.c_str(), (unsigned long long)r.scenes, (unsigned long long)r.outcome("none"),
+              (unsigned long long)r.outcome("partial"), (unsigned long long)r.outcome("full"),
+              (unsigned long long)undecided, rate, (unsigned long long)count_if(r, is_refusal),
+              (unsigned long long)other, (unsigned long long)r.failed_scenes, r.cpu_seconds,
+              r.slowest_seconds, (unsigned long long)r.slowest_case);
+  std::map<std::string, std::uint64_t> refusals, errors;
+  for (const auto& [name, count] : r.outcomes)
+    if (is_refusal(name))
+      refusals[name] = count;
+    else if (!is_answer(name) && !is_undecided(name))
+      errors[name] = count;
+  print_counts("refusals", refusals);
+  print_counts("other outcomes", errors);
+  print_counts("failed checks", r.failures);
+  print_counts("notes", r.notes);
+}
+
 inline void print(const OutcomeTable& t) {
   if (t.rows().empty()) return;
   std::printf("visibility scenes per n and generator:\n");
-  std::printf("  %-2s %-10s %7s %6s %7s %6s %9s %7s %6s %7s %9s %s\n", "n", "generator", "scenes", "none",
-              "partial", "full", "undecided", "refused", "other", "failed", "cpu s", "slowest (s, case)");
-  for (const auto& [key, r] : t.rows()) {
-    const auto other =
-        count_if(r, [](const std::string& o) { return !is_answer(o) && !is_refusal(o) && !is_undecided(o); });
-    std::printf("  %-2zu %-10s %7llu %6llu %7llu %6llu %9llu %7llu %6llu %7llu %9.1f %.2f, %llu\n", key.first,
-                key.second.c_str(), (unsigned long long)r.scenes, (unsigned long long)r.outcome("none"),
-                (unsigned long long)r.outcome("partial"), (unsigned long long)r.outcome("full"),
-                (unsigned long long)r.outcome("visibility.undecided"),
-                (unsigned long long)count_if(r, is_refusal), (unsigned long long)other,
-                (unsigned long long)r.failed_scenes, r.cpu_seconds, r.slowest_seconds,
-                (unsigned long long)r.slowest_case);
-    std::map<std::string, std::uint64_t> refusals, errors;
-    for (const auto& [name, count] : r.outcomes)
-      if (is_refusal(name))
-        refusals[name] = count;
-      else if (!is_answer(name) && !is_undecided(name))
-        errors[name] = count;
-    print_counts("refusals", refusals);
-    print_counts("other outcomes", errors);
-    print_counts("failed checks", r.failures);
-    print_counts("notes", r.notes);
-  }
+  std::printf("  %-2s %-10s %7s %6s %7s %6s %9s %7s %7s %6s %7s %9s %s\n", "n", "generator", "scenes", "none",
+              "partial", "full", "undecided", "rate", "refused", "other", "failed", "cpu s",
+              "slowest (s, case)");
+  for (const auto& [key, row] : t.rows()) print_row(key.first, key.second, row);
   std::printf("  outcome counts %s\n", t.adds_up() ? "add up" : "DO NOT ADD UP");
 }
 
