@@ -1,8 +1,11 @@
 // Regressions found by the visibility generators of nvis-fuzz
 // (fuzz/nvis_fuzz/check_visibility.hpp), reduced by hand.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstddef>
+#include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "nvis/instances.hpp"
@@ -148,5 +151,111 @@ TEST_CASE("fuzz found: Filtered and Exact find the same shared planes and build 
     same_tree<2>(P{{-0x1.8p-971, -0x1p+940}, {-0x1p-969, 0x1.8p+940}},
                  P{{0x1p-970, 0x1.8p+940}, {-0x1.68p-969, -0x1.7p+941}},
                  {P{{-0x1.cp-970, 0x1.4p+940}, {-0x1p-971, -0x1.4p+940}}}, skip);
+  }
+}
+
+// nvis-fuzz --seed 19 --dim 4 --case 133 --visibility only (a frame of
+// 2^-996 .. 2^1005; B shares a vertex with A and nearly lies in H_A, O0
+// touches B, O1 lies in H_B): no occluder blocks lines of positive measure,
+// yet a visible leaf that no witness or proof settled made the query fail
+// with visibility.undecided, under every build option, in both kernels, and
+// even without occluders; with the axes scaled by powers of two the tree
+// answered `full` with culling off and stayed undecided with it on. The
+// answer is `full` whatever the visible leaves hold once the occluded label
+// is absent, and now says so. References: without occluders `full` is the
+// definition (PROTOCOL.md, `visible`); with them, the oracle's random exact
+// segments find none blocked (segment_oracle.hpp).
+namespace {
+
+namespace case133 {
+const vis_test::Pts<4> A = {
+    {-0x1.f10e9410b458p-948, -0x1.43939bd968acp+1001, -0x1.247f25920448p-940, 0x1.75a9925a6ec2p+983},
+    {0x1.cp-994, -0x1.4p+955, 0x1.4p-985, 0x1.4p+938},
+    {0x0p+0, -0x1p+953, 0x1p-985, 0x1p+938},
+    {-0x1.f10e9410b456p-948, -0x1.43939bd968aap+1001, -0x1.247f2592044cp-940, 0x1.75a9925a6ebcp+983}};
+const vis_test::Pts<4> B = {
+    {-0x1.f10e9410b456p-947, -0x1.43939bd968a98p+1002, -0x1.247f2592045p-939, 0x1.75a9925a6eb8p+984},
+    {0x1.cp-994, -0x1.4p+955, 0x1.4p-985, 0x1.4p+938},
+    {-0x1.f10e9410b462p-948, -0x1.43939bd968adp+1001, -0x1.247f25920446p-940, 0x1.75a9925a6ec2p+983},
+    {-0x1.f10e9410b456p-948, -0x1.43939bd968adp+1001, -0x1.247f25920444p-940, 0x1.75a9925a6ebep+983}};
+const vis_test::Pts<4> O0 = {
+    {-0x1.f10e9410b46ep-948, -0x1.43939bd968adp+1001, -0x1.247f25920448p-940, 0x1.75a9925a6ec6p+983},
+    {-0x1.f10e9410b456p-948, -0x1.43939bd968adp+1001, -0x1.247f25920444p-940, 0x1.75a9925a6ebep+983},
+    {0x1.f10e9410b45dp-947, 0x1.43939bd968a48p+1002, 0x1.247f2592045ap-939, -0x1.75a9925a6eaep+984},
+    {0x1.cp-996, -0x1p+954, 0x1.1p-985, 0x1.1p+938}};
+const vis_test::Pts<4> O1 = {
+    {-0x1.f10e9410b462p-948, -0x1.43939bd968adp+1001, -0x1.247f25920446p-940, 0x1.75a9925a6ec2p+983},
+    {-0x1.cp-995, -0x1p+956, 0x1.fp-984, 0x1.ap+938},
+    {-0x1.74caef0c874b4p-947, -0x1.e55d69c61d01p+1001, -0x1.b6beb85b066ep-940, 0x1.183f2dc3d30fp+984},
+    {-0x1.b2ecc18e9dcdp-944, -0x1.1b21285e3b923p+1005, -0x1.ffde81bf8797p-937, 0x1.46f4600f20ddp+987}};
+}  // namespace case133
+
+// The scene with each axis scaled by a power of two (an exact affine map).
+std::vector<vis_test::Pts<4>> scaled_axes(std::vector<vis_test::Pts<4>> faces) {
+  int e[4];
+  for (std::size_t i = 0; i < 4; ++i) {
+    double m = 0;
+    for (const auto& f : faces)
+      for (const auto& p : f) m = std::fmax(m, std::fabs(p[i]));
+    std::frexp(m, &e[i]);
+  }
+  for (auto& f : faces)
+    for (auto& p : f)
+      for (std::size_t i = 0; i < 4; ++i) p[i] = std::ldexp(p[i], -e[i]);
+  return faces;
+}
+
+template <class K>
+void full_everywhere(const vis_test::Pts<4>& a, const vis_test::Pts<4>& b,
+                     const std::vector<vis_test::Pts<4>>& occ) {
+  for (const BuildOptions& o : all_options()) {
+    INFO("kernel " << K::name << ", cull " << o.cull << " skip_uncut " << o.skip_uncut << " prune "
+                   << o.prune);
+    CHECK(answer_with<K, 4>(a, b, occ, o) == Visibility::Full);
+  }
+  CHECK(visibility<K, 4>(a, b, occ).visibility == Visibility::Full);
+}
+
+}  // namespace
+
+// nvis-fuzz --seed 19 --dim 5 --case 52 --visibility only: two 4-faces
+// with points nudged by 2^-28 of their size, frame 2^-41 .. 2^106, and no
+// occluder, were undecided in both kernels; `full` by definition.
+TEST_CASE("fuzz found: an n = 5 scene without occluders is full, not undecided") {
+  const vis_test::Pts<5> a = {{-0x1p+23, 0x1p+61, 0x1.4p-17, 0x1.8p+34, 0x1.8p-40},
+                              {0x0p+0, 0x1p+60, -0x1p-17, 0x1p+34, -0x1.ffffffep-41},
+                              {0x0p+0, 0x1p+60, -0x1p-17, 0x1p+34, -0x1p-40},
+                              {-0x1.9e0517354104p+66, 0x1.5e83c087bfeap+106, -0x1.6d5ae317ee59p+27,
+                               -0x1.6be458aabd54p+79, -0x1.cffc4c203dfbp+4},
+                              {0x1.8p+24, 0x1p+61, -0x1.cp-17, -0x1.8p+34, -0x1p-39}};
+  const vis_test::Pts<5> b = {{0x1.4p+24, -0x1p+60, 0x1.2p-16, -0x1.4p+35, -0x1p-41},
+                              {0x1.cp+24, -0x1p+61, 0x0p+0, -0x1.8p+35, -0x1.7ffffff8p-39},
+                              {0x1.cp+24, -0x1p+61, 0x0p+0, -0x1.8p+35, -0x1.8p-39},
+                              {-0x1.9e0517354094p+66, 0x1.5e83c087bfdep+106, -0x1.6d5ae317ee49p+27,
+                               -0x1.6be458aabd74p+79, -0x1.cffc4c203e1bp+4},
+                              {0x1.ap+25, -0x1p+60, -0x1.8p-18, -0x1.6p+36, -0x1p-38}};
+  for (const BuildOptions& o : all_options()) {
+    CHECK(answer_with<Filtered, 5>(a, b, {}, o) == Visibility::Full);
+    CHECK(answer_with<Exact, 5>(a, b, {}, o) == Visibility::Full);
+  }
+  CHECK(visibility<Filtered, 5>(a, b, {}).visibility == Visibility::Full);
+  CHECK(visibility<Exact, 5>(a, b, {}).visibility == Visibility::Full);
+}
+
+TEST_CASE("fuzz found: an unoccluded n = 4 scene is full, not undecided") {
+  using namespace case133;
+  const auto rs = nvis::oracle::make_rat_scene(A, B, std::vector<vis_test::Pts<4>>{O0, O1});
+  REQUIRE(rs);
+  std::mt19937_64 rng(133);
+  const auto samples = nvis::oracle::sample_segments(*rs, 300, rng);
+  CHECK(samples.blocked == 0);
+  CHECK(samples.clear > 0);
+  const auto s = scaled_axes({A, B, O0, O1});
+  for (const auto& [a, b, occ] : {std::tuple{A, B, std::vector<vis_test::Pts<4>>{O0, O1}},
+                                  std::tuple{A, B, std::vector<vis_test::Pts<4>>{}},
+                                  std::tuple{s[0], s[1], std::vector<vis_test::Pts<4>>{s[2], s[3]}}}) {
+    INFO(occ.size() << " occluders");
+    full_everywhere<Filtered>(a, b, occ);
+    full_everywhere<Exact>(a, b, occ);
   }
 }

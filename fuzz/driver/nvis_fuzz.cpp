@@ -126,12 +126,20 @@ unsigned long long stream(const Options& o, std::size_t n, unsigned long long c,
   return o.seed * 0x100000001b3ull + c * 8 + n + (static_cast<unsigned long long>(g) << 56);
 }
 
-void print_failing(const Options& o, std::size_t n, unsigned long long c, Generator g, const char* what) {
+// The failures since `before`, at once and flushed: a long run written to a
+// file keeps them if it is stopped before its summary.
+void print_failing(const Options& o, std::size_t n, unsigned long long c, Generator g,
+                   const nvis::fuzz::Report& rep, std::size_t before) {
   std::printf(
-      "failing %s: --seed %llu, n = %zu, case %llu (replay: nvis-fuzz --seed %llu --dim %zu --case %llu",
-      what, o.seed, n, c, o.seed, n, c);
-  if (what[0] == 's') std::printf(" --visibility only --scenes %s", nvis::fuzz::name(g));
+      "failing case: --seed %llu, n = %zu, case %llu (replay: nvis-fuzz --seed %llu --dim %zu --case %llu",
+      o.seed, n, c, o.seed, n, c);
+  if (o.families & nvis::fuzz::kVisibility)
+    std::printf(" --visibility %s --scenes %s", o.families == nvis::fuzz::kVisibility ? "only" : "on",
+                nvis::fuzz::name(g));
   std::printf(")\n");
+  for (std::size_t i = before; i < rep.failures().size(); ++i)
+    std::printf("  %s: %s\n", rep.failures()[i].check.c_str(), rep.failures()[i].detail.c_str());
+  std::fflush(stdout);
 }
 
 // Case c of dimension n: the families on the fuzz generator's stream, then
@@ -145,14 +153,14 @@ void run_one(const Options& o, std::size_t n, unsigned long long c, nvis::fuzz::
   if (families != 0) {
     nvis::fuzz::Source src(stream(o, n, c, Generator::Fuzz));
     nvis::fuzz::run_case(n, src, rep, families, s);
-    if (rep.failures().size() > before) print_failing(o, n, c, Generator::Fuzz, "case");
+    if (rep.failures().size() > before) print_failing(o, n, c, Generator::Fuzz, rep, before);
   }
   for (Generator g : o.generators) {
     if (g == Generator::Fuzz || !visibility) continue;
     before = rep.failures().size();
     nvis::fuzz::Source src(stream(o, n, c, g));
     run_testing_scene(n, g, src, rep, s);
-    if (rep.failures().size() > before) print_failing(o, n, c, g, "scene");
+    if (rep.failures().size() > before) print_failing(o, n, c, g, rep, before);
   }
 }
 

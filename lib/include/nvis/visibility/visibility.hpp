@@ -10,7 +10,8 @@
 // Pluecker form, grassmann.hpp); absent when every visible leaf is proven
 // to hold no real line (the quadric test, on the leaf or on the parts of a
 // few bisections of it). A visible leaf that none of these settles makes
-// the query fail with visibility.undecided rather than guess
+// the query fail with visibility.undecided rather than guess, where the
+// answer depends on it (the occluded label is in it)
 // (docs/visibility.md). Witnesses of the occluded label come from its
 // leaves, or the pre-pass's exactly aimed lines (sampled.hpp). From scratch,
 // a sampled pre-pass answers `partial` first when it can, and `full` with
@@ -191,7 +192,11 @@ VisibilityAnswer<n> decide(const VisibilityStructure<K, n>& s, bool occluded,
         undecided[l] = undecided[l] || r == Reality::Undecided;
       });
   if (!found[1] && occluded) found[1] = aimed_occluded_witness<K, n>(s);
-  if (!found[0] && !real[0] && undecided[0])
+  // Without the occluded label the answer is `full` whatever the visible
+  // leaves hold: the segments from relint A to relint B (distinct
+  // hyperplanes) have positive measure and the occluded ones measure zero,
+  // so only a `none` / `partial` choice needs the visible label decided.
+  if (occluded && !found[0] && !real[0] && undecided[0])
     throw Error("visibility.undecided",
                 "a visible cell could be neither shown to hold real lines nor shown to hold none");
   VisibilityAnswer<n> out;
