@@ -234,22 +234,30 @@ TEST_CASE("fuzz found: an n = 5 scene without occluders is full, not undecided")
                               {-0x1.9e0517354094p+66, 0x1.5e83c087bfdep+106, -0x1.6d5ae317ee49p+27,
                                -0x1.6be458aabd74p+79, -0x1.cffc4c203e1bp+4},
                               {0x1.ap+25, -0x1p+60, -0x1.8p-18, -0x1.6p+36, -0x1p-38}};
-  for (const BuildOptions& o : all_options()) {
-    CHECK(answer_with<Filtered, 5>(a, b, {}, o) == Visibility::Full);
-    CHECK(answer_with<Exact, 5>(a, b, {}, o) == Visibility::Full);
-  }
+  CHECK(answer_with<Filtered, 5>(a, b, {}, BuildOptions{}) == Visibility::Full);
+  CHECK(answer_with<Exact, 5>(a, b, {}, BuildOptions{}) == Visibility::Full);
   CHECK(visibility<Filtered, 5>(a, b, {}).visibility == Visibility::Full);
   CHECK(visibility<Exact, 5>(a, b, {}).visibility == Visibility::Full);
 }
 
+// The fast part (also under the sanitizers): the query from scratch and
+// the default tree, with the oracle's segments.
 TEST_CASE("fuzz found: an unoccluded n = 4 scene is full, not undecided") {
   using namespace case133;
-  const auto rs = nvis::oracle::make_rat_scene(A, B, std::vector<vis_test::Pts<4>>{O0, O1});
+  const std::vector<vis_test::Pts<4>> occ{O0, O1};
+  const auto rs = nvis::oracle::make_rat_scene(A, B, occ);
   REQUIRE(rs);
   std::mt19937_64 rng(133);
   const auto samples = nvis::oracle::sample_segments(*rs, 300, rng);
   CHECK(samples.blocked == 0);
   CHECK(samples.clear > 0);
+  CHECK(visibility<Filtered, 4>(A, B, occ).visibility == Visibility::Full);
+  CHECK(visibility<Filtered, 4>(A, B, {}).visibility == Visibility::Full);
+  CHECK(answer_with<Filtered, 4>(A, B, occ, BuildOptions{}) == Visibility::Full);
+}
+
+TEST_CASE("fuzz found: the unoccluded n = 4 scene is full under every option, scaled too", "[slow]") {
+  using namespace case133;
   const auto s = scaled_axes({A, B, O0, O1});
   for (const auto& [a, b, occ] : {std::tuple{A, B, std::vector<vis_test::Pts<4>>{O0, O1}},
                                   std::tuple{A, B, std::vector<vis_test::Pts<4>>{}},

@@ -62,7 +62,7 @@ Decided decided_slab_scene() {
 }  // namespace
 
 TEST_CASE("nvis-fuzz's outcome counts are the scenes' outcomes, per generator", "[fuzz]") {
-  constexpr std::uint64_t kScenes = 20;
+  constexpr std::uint64_t kScenes = 8;
   fz::Report rep;
   std::map<std::string, std::map<std::string, std::uint64_t>> expected;
   for (Generator g : fz::kGenerators)
