@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 RELEASE := build/release
 ASAN := build/asan
 
-.PHONY: all deps build asan test test-release test-asan demo bench install clean
+.PHONY: all deps build asan test test-release test-asan test-nightly demo bench install clean
 
 all: build
 
@@ -43,6 +43,14 @@ test-asan: asan
 	@cd $(ASAN) && ctest --output-on-failure -j$(JOBS) -L fast
 
 test: test-release test-asan
+
+# A nightly job, not part of make test: the sanitizer tree's whole suite,
+# the [slow] tests and the per-dimension nvis-fuzz runs included, each test
+# under NIGHTLY_TIMEOUT seconds. At -O0 under ASan+UBSan the slowest run
+# for tens of minutes (docs/fuzzing.md, "Sanitizers on the slow part").
+NIGHTLY_TIMEOUT ?= 3600
+test-nightly: asan
+	@cd $(ASAN) && ctest --output-on-failure -j$(JOBS) --timeout $(NIGHTLY_TIMEOUT)
 
 # The demo builds only what it runs: the CLI and the scenes' meshes.
 demo: deps
