@@ -16,12 +16,12 @@
 #include "nvis/visibility/visibility.hpp"
 
 using namespace nvis;
+using vis_test::grid_scene;
 using vis_test::judge_line;
 using vis_test::Pts;
+using vis_test::random_scene;
 using vis_test::same;
 using vis_test::Scene;
-using vis_test::grid_scene;
-using vis_test::random_scene;
 
 namespace {
 

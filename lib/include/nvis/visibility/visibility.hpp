@@ -24,10 +24,10 @@
 #include <utility>
 #include <vector>
 
+#include "nvis/visibility/answer.hpp"
 #include "nvis/visibility/shaft/blocked.hpp"
 #include "nvis/visibility/tree/build.hpp"
 #include "nvis/visibility/tree/cells.hpp"
-#include "nvis/visibility/answer.hpp"
 #include "nvis/visibility/witness/early.hpp"
 #include "nvis/visibility/witness/grassmann.hpp"
 #include "nvis/visibility/witness/quadric_witness.hpp"
