@@ -55,8 +55,8 @@ foreach(src IN LISTS NVIS_TEST_SOURCES)
     target_link_libraries(${name} PRIVATE ppl gmpxx gmp)
   endif()
   # The visibility oracle runs the fuzz harness's scene generators; the
-  # fuzz report's test, its scene checks.
-  if(name MATCHES "^test_(visibility_oracle|fuzz_report)$")
+  # fuzz report's test, its scene checks; the generators' own test, them.
+  if(name MATCHES "^test_(visibility_oracle|fuzz_report|fuzz_generators)$")
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

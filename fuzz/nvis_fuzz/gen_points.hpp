@@ -88,7 +88,12 @@ GridPoint<n> nudged(Source& src, GridPoint<n> g, bool& exact) {
     if (v >= kGridLimit || v <= -kGridLimit) exact = false;
     x = static_cast<std::int64_t>(v);
   }
-  g.num[src.below(n)] += c;
+  // In 128 bits: a numerator that left the grid above (exact = false) may
+  // sit at the int64 limit, where adding c overflowed (UBSan, nvis-fuzz
+  // n = 2 scenes of test_visibility_oracle); the wrap is the one the
+  // scaling's conversion makes.
+  std::int64_t& x = g.num[src.below(n)];
+  x = static_cast<std::int64_t>(static_cast<__int128>(x) + c);
   g.shift += kk;
   return g;
 }
