@@ -20,6 +20,9 @@ BENCH ?= OFF
 # same sources at -O0, where GCC's flow-based warnings do not run, so it
 # adds no check and keeps the flag off.
 WERROR ?= ON
+# Seconds each test may take in make test-nightly (the sanitizer tree's
+# [slow] tests get it as their ctest timeout).
+NIGHTLY_TIMEOUT ?= 3600
 
 build: deps
 	@mkdir -p build
@@ -32,7 +35,7 @@ build: deps
 # build of the suite costs less than with full debug information.
 asan: deps
 	@mkdir -p build
-	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF -DNVIS_BUILD_PYTHON=OFF -DNVIS_WERROR=OFF > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
+	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O0 -g1" -DNVIS_SANITIZE=ON -DNVIS_BUILD_BENCH=OFF -DNVIS_BUILD_PYTHON=OFF -DNVIS_WERROR=OFF -DNVIS_SLOW_TEST_TIMEOUT=$(NIGHTLY_TIMEOUT) > $(ASAN).configure.log 2>&1 || (cat $(ASAN).configure.log; exit 1)
 	@cmake --build $(ASAN) -j$(JOBS)
 
 test-release: build
@@ -45,10 +48,10 @@ test-asan: asan
 test: test-release test-asan
 
 # A nightly job, not part of make test: the sanitizer tree's whole suite,
-# the [slow] tests and the per-dimension nvis-fuzz runs included, each test
-# under NIGHTLY_TIMEOUT seconds. At -O0 under ASan+UBSan the slowest run
-# for tens of minutes (docs/fuzzing.md, "Sanitizers on the slow part").
-NIGHTLY_TIMEOUT ?= 3600
+# the [slow] tests (each under NIGHTLY_TIMEOUT seconds) and the
+# per-dimension nvis-fuzz runs (under their own 300 s) included. At -O0
+# under ASan+UBSan the slowest run for tens of minutes (docs/fuzzing.md,
+# "Sanitizers on the slow part").
 test-nightly: asan
 	@cd $(ASAN) && ctest --output-on-failure -j$(JOBS) --timeout $(NIGHTLY_TIMEOUT)
 

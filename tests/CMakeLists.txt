@@ -29,6 +29,10 @@ target_precompile_headers(nvis_test_pch PRIVATE <catch2/catch.hpp> <nvis/kernels
 nvis_warnings(nvis_test_pch)
 nvis_test_optimization(nvis_test_pch)
 
+# A [slow] test's ctest timeout: 900 s in Release; the sanitizer tree, where
+# they run only in make test-nightly at -O0, takes the nightly's.
+set(NVIS_SLOW_TEST_TIMEOUT 900 CACHE STRING "ctest timeout in seconds of each [slow] test")
+
 # Every tests/test_*.cpp is one executable (short rebuilds on two cores);
 # its test cases are registered with ctest one by one. A test case tagged
 # [slow] is left out of the sanitizer run, which takes the label "fast".
@@ -68,7 +72,7 @@ foreach(src IN LISTS NVIS_TEST_SOURCES)
     target_precompile_headers(${name} REUSE_FROM nvis_test_pch)
   endif()
   catch_discover_tests(${name} TEST_SPEC "~[slow]~[open]" PROPERTIES LABELS "fast" TIMEOUT 600)
-  catch_discover_tests(${name} TEST_SPEC "[slow]~[open]" TEST_SUFFIX " (slow)" PROPERTIES LABELS "slow" TIMEOUT 900)
+  catch_discover_tests(${name} TEST_SPEC "[slow]~[open]" TEST_SUFFIX " (slow)" PROPERTIES LABELS "slow" TIMEOUT ${NVIS_SLOW_TEST_TIMEOUT})
 endforeach()
 
 # Extra test directories (CLI protocol tests, the installed-package consumer).
