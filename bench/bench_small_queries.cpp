@@ -18,12 +18,13 @@
 #include <map>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nvis/kernels/kernels.hpp"
 #include "nvis/testing/prepass_scenes.hpp"
 #include "nvis/visibility/visibility.hpp"
-#include "nvis_fuzz/gen_scenes.hpp"
+#include "nvis_fuzz/scene_generators.hpp"
 
 namespace {
 
@@ -31,12 +32,8 @@ using P = nvis::Point<3>;
 using Scene = vis_test::Scene<3>;
 
 Scene fuzz_scene(std::uint64_t index) {
-  nvis::fuzz::Source src(1000003u + index);
-  const auto pool = nvis::fuzz::random_pool<3>(src);
-  const auto in = nvis::fuzz::random_scene<3>(src, pool);
-  Scene s{in.a.pts, in.b.pts, {}};
-  for (const auto& o : in.occluders) s.occ.push_back(o.pts);
-  return s;
+  auto p = nvis::fuzz::fuzz_point_scene<3>(1000003u + index);
+  return Scene{std::move(p.a), std::move(p.b), std::move(p.occ)};
 }
 
 Scene squares_scene(std::mt19937_64& rng) {

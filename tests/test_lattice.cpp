@@ -27,18 +27,8 @@ namespace {
 using FVector = std::vector<std::size_t>;
 
 // The reference: each face G's candidates G & V(f) over all facets, made
-// distinct in a hash set, and their maximal ones by pairwise inclusion.
-std::vector<IndexSet> reference_maximal(std::vector<IndexSet> c) {
-  std::sort(c.begin(), c.end(), [](const IndexSet& a, const IndexSet& b) { return a.count() > b.count(); });
-  std::vector<IndexSet> out;
-  for (auto& s : c) {
-    bool covered = false;
-    for (const auto& o : out) covered = covered || s.subset_of(o);
-    if (!covered) out.push_back(std::move(s));
-  }
-  return out;
-}
-
+// distinct in a hash set, and their maximal ones by pairwise inclusion
+// (detail::maximal_subsets, which the lattice under test does not use).
 template <std::size_t D, class K>
 std::vector<std::vector<IndexSet>> reference_levels(const Cone<D, K>& c) {
   const auto facets = facet_vertex_sets(c);
@@ -51,7 +41,7 @@ std::vector<std::vector<IndexSet>> reference_levels(const Cone<D, K>& c) {
         IndexSet s = g & f;
         if (s.count() > 0 && !(s == g)) cand.insert(std::move(s));
       }
-      for (auto& s : reference_maximal(std::vector<IndexSet>(cand.begin(), cand.end())))
+      for (auto& s : nvis::detail::maximal_subsets(std::vector<IndexSet>(cand.begin(), cand.end())))
         next.insert(std::move(s));
     }
     levels.emplace_back(next.begin(), next.end());

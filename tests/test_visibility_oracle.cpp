@@ -43,7 +43,7 @@
 #include "nvis/testing/visibility_scenes.hpp"
 #include "nvis/testing/walls.hpp"
 #include "nvis/visibility/visibility.hpp"
-#include "nvis_fuzz/gen_scenes.hpp"
+#include "nvis_fuzz/scene_generators.hpp"
 
 namespace {
 
@@ -227,18 +227,13 @@ constexpr std::size_t kSamples = n == 3 ? 400 : (n == 4 ? 300 : 200);
 // ------------------------------------------------------------------ scenes
 
 template <std::size_t n>
-Scene<n> fuzz_scene(std::uint64_t index) {
-  nvis::fuzz::Source src(seed() * 1000003u + index);
-  const auto pool = nvis::fuzz::random_pool<n>(src);
-  const auto in = nvis::fuzz::random_scene<n>(src, pool);
-  Scene<n> s{in.a.pts, in.b.pts, {}};
-  for (const auto& o : in.occluders) s.occ.push_back(o.pts);
-  return s;
+Scene<n> scene_of(nvis::gen::PointScene<n> p) {
+  return Scene<n>{std::move(p.a), std::move(p.b), std::move(p.occ)};
 }
 
 template <std::size_t n>
-Scene<n> scene_of(nvis::gen::PointScene<n> p) {
-  return Scene<n>{std::move(p.a), std::move(p.b), std::move(p.occ)};
+Scene<n> fuzz_scene(std::uint64_t index) {
+  return scene_of<n>(nvis::fuzz::fuzz_point_scene<n>(seed() * 1000003u + index));
 }
 
 // Fuzz scenes first .. last - 1 (each its own seed, so a range is the same

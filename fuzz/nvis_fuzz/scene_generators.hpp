@@ -65,6 +65,19 @@ SceneInput<n> scene_input(gen::PointScene<n> p, const char* kind) {
   return s;
 }
 
+// The points of the fuzz generator's scene drawn from Source(seed), with a
+// pool of its own: a scene for callers outside the driver (the oracle test,
+// the small-query benchmark).
+template <std::size_t n>
+gen::PointScene<n> fuzz_point_scene(std::uint64_t seed) {
+  Source src(seed);
+  const auto pool = random_pool<n>(src);
+  const auto in = random_scene<n>(src, pool);
+  gen::PointScene<n> s{in.a.pts, in.b.pts, {}};
+  for (const auto& o : in.occluders) s.occ.push_back(o.pts);
+  return s;
+}
+
 // A scene of testing/'s generators (not Generator::Fuzz, which needs the
 // case's pool: random_scene).
 template <std::size_t n>

@@ -215,17 +215,23 @@ template <class K, std::size_t n>
 VisibilityAnswer<n> visibility(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                const std::vector<std::vector<Point<n>>>& occluders) {
   InputFaces<n> faces = input_faces<K, n>(a, b, occluders);
+  const FacePair<K, n> pair = classify<K, n>(faces.a, faces.b);
   // Certified kernels only: Double's answers and refusals stay the shaft's.
   EarlyPrepass<n> first;
+  std::optional<Shaft<K, n>> shaft;
   if constexpr (K::certified) {
-    first = early_prepass<K, n>(faces);
+    first = early_prepass<K, n>(faces, pair);
     if (auto e = first.answer()) return *e;
     // Visible and not occluded is full: decided with conv(A u B) alone.
-    if (first.witnesses.visible && !first.witnesses.occluded &&
-        !occluded_has_measure<K, n>(shaft_frame<K, n>(faces.a, faces.b), faces.occluders))
-      return {Visibility::Full, first.witnesses.visible, std::nullopt};
+    if (first.witnesses.visible && !first.witnesses.occluded) {
+      shaft = shaft_frame<K, n>(faces.a, faces.b, pair);
+      if (!occluded_has_measure<K, n>(*shaft, faces.occluders))
+        return {Visibility::Full, first.witnesses.visible, std::nullopt};
+    }
   }
-  auto s = visibility_input<K, n>(a, b, occluders, std::move(faces));
+  if (!shaft) shaft = shaft_frame<K, n>(faces.a, faces.b, pair);
+  add_pieces<K, n>(*shaft, pair);
+  auto s = visibility_input<K, n>(a, b, occluders, std::move(faces.occluders), std::move(*shaft));
   const bool occluded = occluded_has_measure<K, n>(s);
   auto blockers = admitted_per_piece<K, n>(s, s.stats);
   // Only the exactly aimed candidates are new after the early step.

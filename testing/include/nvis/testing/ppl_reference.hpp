@@ -380,15 +380,15 @@ inline std::vector<std::size_t> f_vector(const ConeData& c) {
     on.push_back(std::move(s));
   }
   std::set<RaySet> faces;
-  std::vector<RaySet> todo{RaySet(c.rays.size(), true)};
-  while (!todo.empty()) {
-    const RaySet face = std::move(todo.back());
-    todo.pop_back();
+  std::vector<RaySet> unexpanded{RaySet(c.rays.size(), true)};
+  while (!unexpanded.empty()) {
+    const RaySet face = std::move(unexpanded.back());
+    unexpanded.pop_back();
     for (const auto& s : on) {
       RaySet meet(face.size());
       bool any = false;
       for (std::size_t r = 0; r < face.size(); ++r) any = (meet[r] = face[r] && s[r]) || any;
-      if (any && faces.insert(meet).second) todo.push_back(std::move(meet));
+      if (any && faces.insert(meet).second) unexpanded.push_back(std::move(meet));
     }
   }
   std::vector<std::size_t> out(c.dimension - 1, 0);

@@ -47,11 +47,10 @@ int strict_side(const HVec<K, n>& h, const std::vector<HVec<K, n>>& pts) {
 }  // namespace detail
 
 // The shaft without its pieces: the faces, their hyperplanes and
-// configuration, and the facets of conv(A u B), which are all that the
-// n-space test of blocked.hpp needs.
+// configuration (p = classify(A, B)), and the facets of conv(A u B), which
+// are all that the n-space test of blocked.hpp needs.
 template <class K, std::size_t n>
-Shaft<K, n> shaft_frame(const Face<n>& A, const Face<n>& B) {
-  const FacePair<K, n> p = classify<K, n>(A, B);
+Shaft<K, n> shaft_frame(const Face<n>& A, const Face<n>& B, const FacePair<K, n>& p) {
   Shaft<K, n> s{A, B, p.ha, p.hb, p.configuration, {}, {}, {}};
   std::vector<HVec<K, n>> ab = p.a;
   ab.insert(ab.end(), p.b.begin(), p.b.end());
@@ -59,12 +58,11 @@ Shaft<K, n> shaft_frame(const Face<n>& A, const Face<n>& B) {
   return s;
 }
 
+// The pieces of a frame made from p (Theorem 4; Sect. 4.3.5).
 template <class K, std::size_t n>
-Shaft<K, n> make_shaft(const Face<n>& A, const Face<n>& B) {
-  Shaft<K, n> s = shaft_frame<K, n>(A, B);
-  const FacePair<K, n> p = classify<K, n>(A, B);
+void add_pieces(Shaft<K, n>& s, const FacePair<K, n>& p) {
   std::size_t pair = 0;
-  for (const auto& [a, b] : regular_pairs<K, n>(A, B, p)) {
+  for (const auto& [a, b] : regular_pairs<K, n>(s.A, s.B, p)) {
     std::vector<LineCone<K, n>> cones;
     pointed_pieces<line_space_dim<n>, K>(line_generators<K, n>(a, b), cones);
     const int sa = detail::strict_side<K, n>(p.ha, b), sb = detail::strict_side<K, n>(p.hb, a);
@@ -72,6 +70,13 @@ Shaft<K, n> make_shaft(const Face<n>& A, const Face<n>& B) {
     s.cones_in_pair.push_back(cones.size());
     ++pair;
   }
+}
+
+template <class K, std::size_t n>
+Shaft<K, n> make_shaft(const Face<n>& A, const Face<n>& B) {
+  const FacePair<K, n> p = classify<K, n>(A, B);
+  Shaft<K, n> s = shaft_frame<K, n>(A, B, p);
+  add_pieces<K, n>(s, p);
   return s;
 }
 

@@ -43,18 +43,20 @@ InputFaces<n> input_faces(const std::vector<Point<n>>& a, const std::vector<Poin
 }
 
 // The structure's input, faces and shaft, without the tree: what both the
-// builder and the lazy `visible` pre-pass (sampled.hpp) start from.
+// builder and the lazy `visible` pre-pass (sampled.hpp) start from. This
+// one takes the checked occluders and the shaft already made.
 template <class K, std::size_t n>
 VisibilityStructure<K, n> visibility_input(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                            const std::vector<std::vector<Point<n>>>& occluders,
-                                           InputFaces<n> faces, BuildOptions options = {}) {
+                                           std::vector<Face<n>> occluder_faces, Shaft<K, n> shaft,
+                                           BuildOptions options = {}) {
   VisibilityStructure<K, n> s;
   s.a_points = a;
   s.b_points = b;
   s.occluder_points = occluders;
   s.options = options;
-  s.occluders = std::move(faces.occluders);
-  s.shaft = make_shaft<K, n>(faces.a, faces.b);
+  s.occluders = std::move(occluder_faces);
+  s.shaft = std::move(shaft);
   return s;
 }
 
@@ -62,7 +64,8 @@ template <class K, std::size_t n>
 VisibilityStructure<K, n> visibility_input(const std::vector<Point<n>>& a, const std::vector<Point<n>>& b,
                                            const std::vector<std::vector<Point<n>>>& occluders,
                                            BuildOptions options = {}) {
-  return visibility_input<K, n>(a, b, occluders, input_faces<K, n>(a, b, occluders), options);
+  InputFaces<n> f = input_faces<K, n>(a, b, occluders);
+  return visibility_input<K, n>(a, b, occluders, std::move(f.occluders), make_shaft<K, n>(f.a, f.b), options);
 }
 
 // The tree of a structure from visibility_input. `blockers[p]`, when given,

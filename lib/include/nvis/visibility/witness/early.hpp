@@ -83,8 +83,9 @@ void aim_early(const EarlyInput<K, n>& in, const InputFaces<n>& f, const std::ve
     const Point<n> a = face_sample<n>(f.a.vertices, 5, r), b = face_sample<n>(f.b.vertices, 6, r);
     Point<n> d;
     for (std::size_t i = 0; i < n; ++i) d[i] = b[i] - a[i];
-    p = meet_in_doubles<n>(shifted<n>(o, d, -1), shifted<n>(o, d, 1), in.ha);
-    q = meet_in_doubles<n>(shifted<n>(o, d, -1), shifted<n>(o, d, 1), in.hb);
+    const Point<n> back = shifted<n>(o, d, -1), ahead = shifted<n>(o, d, 1);
+    p = meet_in_doubles<n>(back, ahead, in.ha);
+    q = meet_in_doubles<n>(back, ahead, in.hb);
   } else if (round % 3 == 1) {
     p = face_sample<n>(f.a.vertices, 3, r);
     q = meet_in_doubles<n>(*p, o, in.hb);
@@ -138,12 +139,11 @@ struct EarlyPrepass {
   }
 };
 
-// The step on the query's faces, checked (input_faces); nothing proved when
-// a face's hyperplane cuts the other face. faces.coplanar is refused here
-// as make_shaft would.
+// The step on the query's faces, checked (input_faces), and their pair
+// p = classify(f.a, f.b); nothing proved when a face's hyperplane cuts the
+// other face.
 template <class K, std::size_t n>
-EarlyPrepass<n> early_prepass(const InputFaces<n>& f, SampleBudget budget = {}) {
-  const FacePair<K, n> p = classify<K, n>(f.a, f.b);
+EarlyPrepass<n> early_prepass(const InputFaces<n>& f, const FacePair<K, n>& p, SampleBudget budget = {}) {
   if (p.configuration == Configuration::Interior) return {};
   const HVec<K, n> wa = detail::oriented<K, n + 1>(p.ha, detail::strict_side<K, n>(p.ha, p.b));
   const HVec<K, n> wb = detail::oriented<K, n + 1>(p.hb, detail::strict_side<K, n>(p.hb, p.a));
@@ -157,6 +157,13 @@ EarlyPrepass<n> early_prepass(const InputFaces<n>& f, SampleBudget budget = {}) 
     if (auto b = wedge_blocker<K, n>(wa, wb, f.occluders[o])) in.blockers.push_back({o, std::move(*b)});
   }
   return {true, detail::early_witnesses<K, n>(in, f, budget), in.blockers.empty()};
+}
+
+// The same, classifying the pair (faces.coplanar is refused as make_shaft
+// would).
+template <class K, std::size_t n>
+EarlyPrepass<n> early_prepass(const InputFaces<n>& f, SampleBudget budget = {}) {
+  return early_prepass<K, n>(f, classify<K, n>(f.a, f.b), budget);
 }
 
 }  // namespace nvis
