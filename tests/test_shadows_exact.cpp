@@ -102,6 +102,21 @@ TEST_CASE("exact: fully lit points see the whole light, fully shadowed ones noth
   CHECK(m.counter->counts().built < m.counter->counts().pairs);  // lazy: only what was queried
 }
 
+TEST_CASE("exact: a point with the whole light below its horizon gets 0 and builds no tree") {
+  const Scene s = tiny(0.4);
+  const auto m = method(s, "visible");
+  // The floor seen from below: Lambert's closed form gives the light 0 too.
+  const SurfaceHit under{0, {0.6, 0, 0.1}, {0, -1, 0}};
+  CHECK(irradiance(under.x, under.n, s.lights[0].vertices, 10.0) == 0.0);
+  CHECK(exact_e(s, m, under) == 0.0);
+  CHECK(m.counter->counts().built == 0);
+  // A light with one corner above the horizon still counts.
+  const SurfaceHit tilted{0, {1.9, 0, 0}, normalize(Vec3{-1, -0.5, 0})};
+  CHECK(s.lights[0].reaches(tilted.x, tilted.n));
+  CHECK(exact_e(s, m, tilted) > 0);
+  CHECK(m.counter->counts().built == 1);
+}
+
 TEST_CASE(
     "exact irradiance agrees with high-spp sampling: penumbrae, a tilted receiver, a light cut by a wall") {
   const Scene s = tiny(0.4);

@@ -50,14 +50,16 @@ void build_all(const ExactVisibility<K>& vis, int threads) {
 }
 
 // The points each pair is asked about: every pixel's surface point, for
-// each light that emits towards it, as shade_exact asks.
+// each light that can reach it, as shade_exact asks. A receiver whose
+// pixels all have the light below their horizon (a back face of a closed
+// mesh, from the light) is never built.
 std::vector<std::vector<scene::Vec3>> points_by_pair(const scene::Scene& s, const Frame& f) {
   std::vector<std::vector<scene::Vec3>> out(s.lights.size() * s.faces.size());
   for (std::size_t i = 0; i < f.hits.size(); ++i) {
     const SurfaceHit& hit = f.hits[i];
     if (f.light[i] >= 0 || hit.face < 0) continue;
     for (std::size_t l = 0; l < s.lights.size(); ++l)
-      if (s.lights[l].emits_towards(hit.x)) out[l * s.faces.size() + std::size_t(hit.face)].push_back(hit.x);
+      if (s.lights[l].reaches(hit.x, hit.n)) out[l * s.faces.size() + std::size_t(hit.face)].push_back(hit.x);
   }
   return out;
 }
@@ -70,6 +72,8 @@ void build_visible(ExactVisibility<K>& vis, const scene::Scene& s, const Frame& 
   std::vector<std::size_t> seen;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!points[i].empty()) seen.push_back(i);
+  std::fprintf(stderr, "exact: %zu of %zu (light, receiver) pairs reach the frame's pixels\n", seen.size(),
+               points.size());
   for_each_pair(seen.size(), threads, "exact precomputation",
                 [&](std::size_t k) { vis.expand(seen[k], points[seen[k]]); });
 }

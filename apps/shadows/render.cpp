@@ -145,7 +145,7 @@ Vec3 sampled_irradiance(const scene::Scene& s, const RayScene& rays, const Surfa
 
 Vec3 exact_irradiance(const scene::Scene& s, const SurfaceHit& hit, std::size_t light,
                       const scene::LightVisibility& vis) {
-  if (!s.lights[light].emits_towards(hit.x)) return {0, 0, 0};
+  if (!s.lights[light].reaches(hit.x, hit.n)) return {0, 0, 0};
   return vis.visible_solid_angle(light, std::size_t(hit.face), hit.x, hit.n) * s.lights[light].radiance;
 }
 

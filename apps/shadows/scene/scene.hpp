@@ -38,6 +38,17 @@ struct AreaLight {
     const double side = dot(newell_normal(vertices), x - vertices[0]);
     return two_sided ? side != 0 : side > 0;
   }
+  // Whether the light can give a point x with normal n any irradiance: it
+  // emits towards x and a corner lies above x's horizon. A convex light
+  // wholly on or below the horizon plane has Lambert's integrand
+  // cos <= 0 everywhere, so its irradiance is 0 whatever x sees of it, as
+  // the sampler's zero weight for such a sample (render.cpp) says too.
+  bool reaches(const Vec3& x, const Vec3& n) const {
+    if (!emits_towards(x)) return false;
+    for (const Vec3& c : vertices)
+      if (dot(n, c - x) > 0) return true;
+    return false;
+  }
 };
 
 struct Camera {
