@@ -32,10 +32,6 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
  public:
   using Structure = VisibilityStructure<K, 3>;
   using Lazy = LazyVisibility<K, 3>;
-  // The fewest points of a pair for which expand() grows a tree: a pair
-  // seen by one pixel costs more to grow than to answer from its root
-  // (wuson scene, 800 x 600: 2 % less precomputation, 2 % more render).
-  static constexpr std::size_t tree_points = 2;
 
   // `lazy`: each pair's tree is grown by expand() (precompute = visible).
   ExactVisibility(const scene::Scene& s, bool lazy)
@@ -82,11 +78,12 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
     Slot& slot = slots_[i];
     if (!slot.lazy) return;
     timed([&] {
-      // A tree pays for itself over many points: a receiver that fewer
-      // pixels see keeps its root pending, and each of its queries takes
-      // the blockers in the chart itself (region_filter.hpp).
-      if (points.size() >= tree_points)
-        for (const auto& x : points) slot.lazy->expand_near(x.array());
+      // A tree even for a pair one pixel sees: a root left pending is
+      // answered by taking every blocker in the chart at each query
+      // (region_filter.hpp), which fragments the light as the tree does
+      // but without its pruning, and the render pays it (lion scene, 1,083
+      // such pairs: 320 s of render; wuson, 46: 2 % of it).
+      for (const auto& x : points) slot.lazy->expand_near(x.array());
       slot.lazy->seal();
       slot.query = &slot.lazy->query();
       const std::size_t nodes = slot.lazy->stats().inner_nodes;
