@@ -36,7 +36,8 @@ class LazyVisibility {
                  const std::vector<std::vector<Point<n>>>& occluders, BuildOptions options = {},
                  bool keep_cells = true)
       : s_(visibility_input<K, n>(a, b, occluders, options)),
-        builder_(std::make_unique<detail::BspBuilder<K, n>>(s_)) {
+        builder_(std::make_unique<detail::BspBuilder<K, n>>(s_)),
+        keep_cells_(keep_cells) {
     builder_->drop_done_cells(!keep_cells);
     builder_->start({});
     query_.emplace(s_);
@@ -67,9 +68,13 @@ class LazyVisibility {
   }
 
   // Ends the growth; the pending leaves' blockers stay for the queries.
+  // Without keep_cells the pending leaves' cells go too: only growth needs
+  // them, and they were most of a renderer's memory (lion scene, 800 x 600,
+  // the leaves no pixel's lines reach: peak 16,365 -> 3,606 MiB).
   void seal() {
     builder_.reset();
     collapse_uniform_subtrees(s_);
+    if (!keep_cells_) std::vector<std::optional<LineCone<K, n>>>().swap(s_.cells);
     if (s_.stats.pending_leaves == 0) {
       s_.pending.clear();
       s_.blockers.clear();
@@ -91,6 +96,7 @@ class LazyVisibility {
   VisibilityStructure<K, n> s_;
   std::unique_ptr<detail::BspBuilder<K, n>> builder_;
   std::optional<RegionQuery<K, n>> query_;
+  bool keep_cells_ = true;
 };
 
 }  // namespace nvis
