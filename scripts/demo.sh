@@ -6,6 +6,9 @@
 # `nvis query` on examples/queries.jsonl. Usage: scripts/demo.sh BUILD_DIR
 #   NVIS_DEMO_SCENES  scene names under scenes/ (default "default wuson")
 #   NVIS_DEMO_SPP     samples per pixel of the sampled image (default 256)
+# Sampled images at 16 .. 4096 spp are rendered too, for the equal-error
+# column: the fewest samples whose image is as close to the reference as
+# the exact image is, and their CPU time.
 # The 4096-spp references are cached in out/demo/<scene>/, so a second run
 # only precomputes and renders.
 set -euo pipefail
@@ -23,25 +26,29 @@ if [ ! -x "$nvis" ]; then
 fi
 scenes="${NVIS_DEMO_SCENES:-default wuson}"
 spp="${NVIS_DEMO_SPP:-256}"
+spp_list="$(printf '%s\n' 16 64 "$spp" 1024 4096 | sort -nu | paste -sd, -)"
 
 table="$root/out/demo/table.md"
 mkdir -p "$root/out/demo"
 {
-  echo "| scene | polygons | BSP inner nodes | per polygon | precomputation [s] | exact render CPU [s] | ${spp} spp CPU [s] | exact / ${spp} spp | RMSE exact | RMSE ${spp} spp | peak memory [MiB] |"
-  echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
+  echo "| scene | polygons | BSP inner nodes | per polygon | precomputation [s] | exact render CPU [s] | ${spp} spp CPU [s] | exact / ${spp} spp | RMSE exact | RMSE ${spp} spp | sampling at the exact RMSE | peak memory [MiB] |"
+  echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: |"
 } > "$table"
 for name in $scenes; do
   out="$root/out/demo/$name"
   mkdir -p "$out"
   echo "demo: exact soft shadows of scenes/$name.json against ${spp}-spp sampling (first run: a 4096-spp reference too)"
-  "$nvis" shadows "$root/scenes/$name.json" --out "$out" --method both --spp "$spp" --reference 4096
+  "$nvis" shadows "$root/scenes/$name.json" --out "$out" --method both --spp "$spp_list" --reference 4096
   jq -r --arg s "$name" --arg spp "$spp" '
     (.images[] | select(.name == "exact")) as $e
     | (.images[] | select(.name == "sampled_\($spp)spp")) as $m
     | def r2: . * 100 | round / 100;
-    "| \($s) | \(.polygons) | \(.exact.bsp_inner_nodes) | \(.exact.bsp_inner_nodes / .polygons | r2)"
+    ([.images[] | select(.name | startswith("sampled_")) | select(.rmse <= $e.rmse)] | sort_by(.spp) | first) as $q
+    | ([.images[] | select(.name | startswith("sampled_")) | .spp] | max) as $top
+    | (if $q then "\($q.spp) spp, \($q.cpu_seconds | r2) s CPU" else "not reached by \($top) spp" end) as $equal
+    | "| \($s) | \(.polygons) | \(.exact.bsp_inner_nodes) | \(.exact.bsp_inner_nodes / .polygons | r2)"
     + " | \(.exact.precompute_seconds | r2) | \($e.cpu_seconds | r2) | \($m.cpu_seconds | r2) | \($e.cpu_seconds / $m.cpu_seconds | r2)"
-    + " | \($e.rmse * 1e6 | round / 1e6) | \($m.rmse * 1e6 | round / 1e6) | \(.peak_rss_mib | round) |"' \
+    + " | \($e.rmse * 1e6 | round / 1e6) | \($m.rmse * 1e6 | round / 1e6) | \($equal) | \(.peak_rss_mib | round) |"' \
     "$out/results.json" >> "$table"
 done
 cat "$table"
