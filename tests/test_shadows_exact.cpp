@@ -110,8 +110,10 @@ TEST_CASE("exact: a point with the whole light below its horizon gets 0 and buil
   CHECK(irradiance(under.x, under.n, s.lights[0].vertices, 10.0) == 0.0);
   CHECK(exact_e(s, m, under) == 0.0);
   CHECK(m.counter->counts().built == 0);
-  // A light with one corner above the horizon still counts.
-  const SurfaceHit tilted{0, {1.9, 0, 0}, normalize(Vec3{-1, -0.5, 0})};
+  // A light with two corners above the horizon and two below still counts.
+  const SurfaceHit tilted{0, {1.9, 0, 0}, normalize(Vec3{-1, -1, 0})};
+  CHECK(dot(tilted.n, s.lights[0].vertices[0] - tilted.x) > 0);
+  CHECK(dot(tilted.n, s.lights[0].vertices[1] - tilted.x) < 0);
   CHECK(s.lights[0].reaches(tilted.x, tilted.n));
   CHECK(exact_e(s, m, tilted) > 0);
   CHECK(m.counter->counts().built == 1);

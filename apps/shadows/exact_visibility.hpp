@@ -82,7 +82,8 @@ class ExactVisibility final : public scene::LightVisibility, public ExactCounter
       // answered by taking every blocker in the chart at each query
       // (region_filter.hpp), which fragments the light as the tree does
       // but without its pruning, and the render pays it (lion scene, 1,083
-      // such pairs: 320 s of render; wuson, 46: 2 % of it).
+      // such pairs: exact render 320 s of CPU with them pending, 2.2 s with
+      // their trees).
       for (const auto& x : points) slot.lazy->expand_near(x.array());
       slot.lazy->seal();
       slot.query = &slot.lazy->query();

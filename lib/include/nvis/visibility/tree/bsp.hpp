@@ -91,7 +91,8 @@ struct VisibilityStructure {
   // them); the region filter reads the points they pass through. Empty
   // after reading a file.
   std::vector<std::vector<PlaneSource>> copies;
-  // The cell of every leaf (by node index); absent after loading until
+  // The cell of every leaf (by node index); absent after loading, or after
+  // a lazy tree is sealed without keep_cells (lazy.hpp), until
   // rebuild_cells() runs.
   std::vector<std::optional<LineCone<K, n>>> cells;
   // By node: the next blocker of a pending leaf, else no_pending; empty

@@ -33,11 +33,13 @@ void rebuild_cells(VisibilityStructure<K, n>& s) {
   }
 }
 
-// Visit every labelled leaf of piece p with its cell: f(node id, cell).
+// Visit every labelled leaf of piece p that has its cell: f(node id, cell).
+// A structure without cells (read from a file, or a lazy tree sealed
+// without them) visits none until rebuild_cells() runs.
 template <class K, std::size_t n, class F>
 void for_each_leaf(const VisibilityStructure<K, n>& s, std::size_t p, F&& f) {
   for_each_leaf_below(s.nodes, s.roots[p], [&](std::uint32_t id) {
-    if (s.nodes[id].label != Label::Empty && s.cells[id]) f(id, *s.cells[id]);
+    if (s.nodes[id].label != Label::Empty && id < s.cells.size() && s.cells[id]) f(id, *s.cells[id]);
   });
 }
 
