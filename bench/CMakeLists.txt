@@ -18,8 +18,8 @@ foreach(src IN LISTS NVIS_BENCH_SOURCES)
   target_link_libraries(${name} PRIVATE nvis::nvis nvis_instances nvis_testing benchmark::benchmark CLI11::CLI11)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   nvis_warnings(${name})
-  # The small-query benchmark draws the fuzz harness's scenes.
-  if(name STREQUAL "bench_small_queries")
+  # The small-query and tail benchmarks draw the fuzz harness's scenes.
+  if(name STREQUAL "bench_small_queries" OR name STREQUAL "bench_query_p99")
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
   endif()
 

@@ -11,6 +11,7 @@
 // grid, so each degeneracy is exact in doubles.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "nvis_fuzz/gen_face_pairs.hpp"
@@ -136,8 +137,10 @@ Pool<n> scene_pool(Source& src, const Pool<n>& pool) {
   return p;
 }
 
+// `occluders`: how many, when given (bench_query_p99.cpp asks for scene
+// sizes); else up to max_occluders, drawn.
 template <std::size_t n>
-SceneInput<n> random_scene(Source& src, const Pool<n>& pool_in) {
+SceneInput<n> random_scene(Source& src, const Pool<n>& pool_in, std::optional<std::size_t> occluders = {}) {
   const Pool<n> pool = scene_pool<n>(src, pool_in);
   static constexpr const char* kKinds[] = {"random",     "between",    "touching A", "touching B",
                                            "coplanar A", "coplanar B", "sharing",    "overlapping"};
@@ -153,7 +156,7 @@ SceneInput<n> random_scene(Source& src, const Pool<n>& pool_in) {
     if (valid_face<n>(s.a) && valid_face<n>(s.b)) break;
   }
   std::vector<Basis<n>> made;
-  const std::size_t m = src.below(max_occluders<n>() + 1);
+  const std::size_t m = occluders ? *occluders : src.below(max_occluders<n>() + 1);
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t kind = src.below(8);
     Basis<n> o;
