@@ -276,14 +276,10 @@ class BspBuilder {
   }
 
   // One split of a trial: the blocker's plane k and the two parts, on the
-  // positive and negative sides of the plane as stored (plane_vec), and
-  // which of them trial() has already proven to hold a real line, so that
-  // add_leaf does not prove it again (the Grassmann test was most of a
-  // large n = 4 query, half of it repeated: bench_query_p99).
+  // positive and negative sides of the plane as stored (plane_vec).
   struct Step {
     std::size_t k;
     std::optional<Cell> positive, negative;
-    bool positive_real = false, negative_real = false;
   };
 
   Step split_step(const Cell& c, std::size_t k) const {
@@ -304,10 +300,8 @@ class BspBuilder {
       const Sides& sd = side(part, k, leaf);
       if (!(sign > 0 ? sd.negative : sd.positive)) continue;
       steps.push_back(split_step(*part.cell, k));
-      const bool positive = (sign > 0) != flipped(k);
-      const auto& kept = positive ? steps.back().positive : steps.back().negative;
+      const auto& kept = (sign > 0) != flipped(k) ? steps.back().positive : steps.back().negative;
       if (!kept || (s_.options.prune && misses_grassmannian<K, n>(*kept))) return std::nullopt;
-      (positive ? steps.back().positive_real : steps.back().negative_real) = true;
       part = cell_sides(*kept);
     }
     return steps;
@@ -342,8 +336,8 @@ class BspBuilder {
   std::pair<std::uint32_t, std::uint32_t> attach(std::uint32_t leaf, Step step) {
     const std::int32_t g = plane_index(step.k);
     s_.cells[leaf].reset();
-    const std::uint32_t pos = add_leaf(std::move(step.positive), leaf, step.positive_real),
-                        neg = add_leaf(std::move(step.negative), leaf, step.negative_real);
+    const std::uint32_t pos = add_leaf(std::move(step.positive), leaf),
+                        neg = add_leaf(std::move(step.negative), leaf);
     BspNode& node = s_.nodes[leaf];
     node.plane = g;
     node.pos = pos;
@@ -352,11 +346,10 @@ class BspBuilder {
     return {pos, neg};
   }
 
-  // `real`: the cell is known to hold a real line (trial() proved it).
-  std::uint32_t add_leaf(std::optional<Cell> cell, std::uint32_t parent, bool real = false) {
+  std::uint32_t add_leaf(std::optional<Cell> cell, std::uint32_t parent) {
     const std::uint32_t id = static_cast<std::uint32_t>(s_.nodes.size());
     BspNode node;
-    if (!cell || (s_.options.prune && !real && misses_grassmannian<K, n>(*cell))) node.label = Label::Empty;
+    if (!cell || (s_.options.prune && misses_grassmannian<K, n>(*cell))) node.label = Label::Empty;
     s_.nodes.push_back(node);
     s_.cells.push_back(node.label == Label::Empty ? std::nullopt : std::move(cell));
     s_.pending.push_back(no_pending);
