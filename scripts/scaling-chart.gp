@@ -12,7 +12,8 @@ set logscale xy
 set xrange [1000:150000]
 set xlabel "polygons (bunny decimated; 100k: a Loop step; + 256 tiles)"
 poly(t) = t + 256
-mesh(n) = (strcol(1) eq "light0.5" || strcol(1) eq "light2" || strcol(1) eq "light4") ? 1/0 : n
+# The polygon series is the runs with the scene's own light (side 0.8).
+mesh(n) = ($3 == 0.8) ? n : 1/0
 set ylabel "seconds (2 threads)"
 set key top left
 plot "docs/shadows-scaling.dat" using (mesh(poly($2))):4 with linespoints pt 7 title "precomputation, wall", \
@@ -33,7 +34,8 @@ set autoscale x
 set logscale x 2
 set xlabel "light side (square light, 10,254 polygons)"
 set ylabel "precomputation wall [s] / inner nodes per polygon"
-lights = "< awk -F'\t' '$1 == \"d10k\" || $1 ~ /^light/' docs/shadows-scaling.dat | sort -t'\t' -k3 -g"
+# The light series is the runs of the 10k mesh.
+lights = "< awk -F'\t' '$2 == 9998' docs/shadows-scaling.dat | sort -t'\t' -k3 -g"
 plot lights using 3:4 with linespoints pt 7 title "precomputation, wall [s]", \
      lights using 3:($6 / poly($2)) with linespoints pt 5 title "inner nodes / polygon"
 unset multiplot

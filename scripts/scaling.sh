@@ -56,7 +56,8 @@ run() {  # name mesh light-scale
   /usr/bin/time -f "%M" -o "$dir/peak-kib" "$bin" shadows "$s" --out "$dir" --method exact --reference 0 --threads 2 \
     >"$dir/stdout" 2>"$dir/stderr" || { echo "scaling.sh: $1 failed, see $dir/stderr" >&2; exit 1; }
   tri=$(python3 -c 'import sys; t = open(sys.argv[1]).read().split(); print(t[2] if t[0] == "OFF" else t[1])' "$(mesh "$2")")
-  jq -r --arg n "$1" --arg t "$tri" --arg l "$(echo "0.8 * $3" | bc -l)" --arg kib "$(tail -1 "$dir/peak-kib")" \
+  side=$(jq '.lights[0].vertices as $v | [range(3) | ($v[1][.] - $v[0][.]) | . * .] | add | sqrt' "$s")  # its first edge
+  jq -r --arg n "$1" --arg t "$tri" --arg l "$side" --arg kib "$(tail -1 "$dir/peak-kib")" \
     '"\($n)\t\($t)\t\($l)\t\(.exact.precompute_seconds)\t\(.exact.build_thread_seconds)\t\(.exact.bsp_inner_nodes)\t\(.exact.pairs_built)\t\(($kib | tonumber) / 1024 | round)"' \
     "$dir/results.json" >>"$out/runs.tsv"
 }
